@@ -12,13 +12,13 @@ Lines starting with ``#`` are comments. A gauge file may also hold several gauge
 from __future__ import annotations
 
 import csv
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import InputFileError, InputFormatError
+from .atomic import atomic_write_text
 
 __all__ = ["Gauge", "read_tide_tables", "write_tide_tables", "parse_utc"]
 
@@ -74,8 +74,6 @@ def _rows(path: Path):
         if len(row) != len(header):
             raise InputFormatError(f"{path}:{lineno}: {len(row)} fields, header has {len(header)} ({','.join(header)})")
         yield lineno, dict(zip(header, (c.strip() for c in row)))
-    if False:  # pragma: no cover - keeps this a generator even for a header-only file
-        yield
 
 
 def _read_extremes(path: Path, gauge: str):
@@ -139,16 +137,10 @@ def write_tide_tables(directory, gauges: list[Gauge], *, header_comment: str = "
         lines.append("time_utc,kind,height_m")
         for t, k, h in zip(np.datetime_as_string(g.times, unit="m"), g.kinds, g.heights):
             lines.append(f"{t}Z,{k},{h:.2f}")
-        _atomic_text(directory / fname, "\n".join(lines) + "\n")
+        atomic_write_text(directory / fname, "\n".join(lines) + "\n")
         row = [g.name, f"{g.latitude_deg:.6f}", f"{g.longitude_deg:.6f}", g.datum, fname]
         if with_chainage:
             row.append(f"{g.chainage_m:.1f}" if np.isfinite(g.chainage_m) else "")
         index_rows.append(",".join(row))
     head = ",".join(_INDEX_COLUMNS + (("chainage_m",) if with_chainage else ()))
-    _atomic_text(directory / _INDEX, "\n".join([head, *index_rows]) + "\n")
-
-
-def _atomic_text(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    atomic_write_text(directory / _INDEX, "\n".join([head, *index_rows]) + "\n")
