@@ -1,0 +1,370 @@
+"""process(): the one place that knows the order of the stages of a survey day.
+
+raw logs → pings and GNSS epochs on one UTC base → antenna attitude and reference point → pings
+positioned (transducer via lever arm) → chainage/offset on the centreline → passes and QC flags →
+tide at (chainage, time) → reduction to chart datum → profiles → products.
+"""
+
+from __future__ import annotations
+
+import logging
+import time as _time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import motion, qc, timebase
+from .centreline import Centreline
+from .config import SurveyConfig, load_config
+from .errors import ConfigError, InputFormatError
+from .geodesy import Projector, resolve_crs
+from .io.nmea import read_nmea
+from .io.ppk import read_pos
+from .io.tides import Gauge, read_tide_tables
+from .profile import bin_by_chainage, pass_agreement
+from .qc import Flag
+from .reduce import reduce_soundings, water_surface_height
+from .tide import RiverTide, TideFlag
+
+__all__ = ["process", "SurveyResult", "position_epochs"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class SurveyResult:
+    """Everything a survey day produced, for notebooks and for the product writers."""
+
+    config: SurveyConfig
+    crs: object
+    soundings: pd.DataFrame          # one row per ping, every ping, with flags
+    epochs: pd.DataFrame             # GNSS epochs: reference point, attitude, speed, pass
+    centreline: Centreline
+    centreline_source: str
+    gauges: list[Gauge]
+    tide: RiverTide | None
+    profile: pd.DataFrame            # depth below CD per pass and chainage bin
+    cd_profile: pd.DataFrame         # CD ellipsoidal height per pass and chainage bin
+    summary: dict = field(default_factory=dict)
+
+
+class _Stages:
+    """Tiny progress reporter: a tqdm bar over named stages (silent when disabled)."""
+
+    def __init__(self, names, enabled: bool):
+        self._bar = None
+        if enabled:
+            from tqdm.auto import tqdm
+
+            self._bar = tqdm(total=len(names), unit="stage", bar_format="{l_bar}{bar:20}| {n}/{total} {postfix}")
+        self.timings: dict[str, float] = {}
+        self._t0 = None
+        self._name = None
+
+    def __call__(self, name: str):
+        now = _time.perf_counter()
+        if self._name is not None:
+            self.timings[self._name] = round(now - self._t0, 3)
+            if self._bar:
+                self._bar.update(1)
+        self._name, self._t0 = name, now
+        if self._bar and name:
+            self._bar.set_postfix_str(name)
+
+    def close(self):
+        self("")
+        if self._bar:
+            self._bar.close()
+
+
+# --------------------------------------------------------------------------- stages
+
+
+def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
+    """Pings from the sounder log: one per depth sentence of the chosen type, at measurement time (UTC)."""
+    s = cfg["sounder"]
+    nm = read_nmea(s["log"], date=cfg["survey"]["date"])
+    available = [k for k in ("DPT", "DBT", "DBS") if k in nm.depths and len(nm.depths[k].depth_m)]
+    if not available:
+        raise InputFormatError(f"{s['log']}: no DPT, DBT or DBS depth sentences (found: "
+                               f"{', '.join(sorted(nm.counts)) or 'nothing'}); is sounder.log the echo-sounder log?")
+    kind = available[0] if s["sentence"] == "auto" else s["sentence"]
+    if kind not in available:
+        raise ConfigError(f"{cfg.path}: sounder.sentence = {kind!r} but {s['log']} has only {', '.join(available)}")
+    d = nm.depths[kind]
+    t = timebase.apply_latency(d.time, s["latency_s"])
+    pings = pd.DataFrame({
+        "ping": np.arange(len(d.depth_m)),
+        "time": t,
+        "line": np.asarray(d.line),
+        "time_source": np.asarray(d.time_source),
+        "depth_raw_m": np.asarray(d.depth_m, float),
+    })
+    accounting = {
+        "file": str(s["log"]),
+        "lines": nm.total_lines,
+        "sentences": {k: int(v) for k, v in sorted(nm.counts.items())},
+        "checksum_failures": int(sum(nm.checksum_failures.values())),
+        "unparseable": int(nm.unparseable_count),
+        "ping_sentence": kind,
+        "pings": int(len(pings)),
+        "other_depth_sentences_not_used": {k: int(len(nm.depths[k].depth_m)) for k in available if k != kind},
+        "anomalies": nm.anomalies[:50],
+    }
+    return pings, accounting
+
+
+def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
+    """Antenna solutions (UTC, latency applied) keyed 'port'/'starboard', from .pos files or the NMEA GGA log."""
+    g = cfg["gnss"]
+    antennas, accounting = {}, {}
+    for name, key in (("port", "port_pos"), ("starboard", "starboard_pos")):
+        if g[key] is None:
+            continue
+        sol = read_pos(g[key])
+        antennas[name] = {
+            "time": timebase.apply_latency(sol.time, g["latency_s"]), "lat": sol.lat, "lon": sol.lon,
+            "height": sol.height, "q": sol.q, "sdu": sol.sdu,
+        }
+        accounting[name] = {"file": str(g[key]), "epochs": int(len(sol.time)), "time_system": sol.time_system,
+                            "q_counts": {int(k): int(v) for k, v in zip(*np.unique(sol.q, return_counts=True))},
+                            "bad_lines": int(sol.bad_line_count)}
+    if not antennas:
+        nm = read_nmea(g["nmea"], date=cfg["survey"]["date"])
+        f = nm.fixes
+        antennas["port"] = {"time": timebase.apply_latency(f.time, g["latency_s"]), "lat": f.lat, "lon": f.lon,
+                            "height": f.alt_msl + f.geoid_sep, "q": f.quality, "sdu": np.full(len(f.lat), np.nan)}
+        accounting["port"] = {"file": str(g["nmea"]), "epochs": int(len(f.lat)), "time_system": "UTC (NMEA)"}
+    return antennas, accounting
+
+
+def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> pd.DataFrame:
+    """Reference point, heading, roll, heave and speed at each GNSS epoch (1 Hz), in the projected CRS."""
+    v = cfg["vessel"]
+    enu = {}
+    for name, a in antennas.items():
+        order, _ = timebase.sort_unique(a["time"])
+        x, y = projector.forward(a["lon"][order], a["lat"][order])
+        enu[name] = (np.asarray(a["time"])[order], np.column_stack([x, y, np.asarray(a["height"], float)[order]]))
+    t_p, p = enu["port"]
+    pitch = v["pitch_deg"]
+    if "starboard" in enu:
+        t_s, s = enu["starboard"]
+        common, ip, is_ = np.intersect1d(t_p.astype(np.int64), t_s.astype(np.int64), return_indices=True)
+        t = common.astype("datetime64[ns]")
+        p, s = p[ip], s[is_]
+        heading, roll = motion.attitude_from_antennas(p, s, v["port_antenna"], v["starboard_antenna"])
+        rp = 0.5 * ((p - motion.vessel_to_enu(v["port_antenna"], heading, pitch, roll))
+                    + (s - motion.vessel_to_enu(v["starboard_antenna"], heading, pitch, roll)))
+    else:
+        t = t_p
+        ts = timebase.seconds_since(t, t[0])
+        heading = motion.heading_from_track(ts, p[:, 0], p[:, 1])
+        roll = np.zeros(len(t))
+        rp = p - motion.vessel_to_enu(v["port_antenna"], np.nan_to_num(heading), pitch, roll)
+    if len(t) < 2:
+        raise InputFormatError("fewer than 2 GNSS epochs with positions: cannot position the survey")
+    ts = timebase.seconds_since(t, t[0])
+    return pd.DataFrame({
+        "time": t, "x": rp[:, 0], "y": rp[:, 1], "height": rp[:, 2], "heading_deg": heading, "roll_deg": roll,
+        "heave_m": motion.heave_from_height(ts, rp[:, 2]),
+        "speed_ms": motion.speed_over_ground(ts, rp[:, 0], rp[:, 1]),
+    })
+
+
+def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame) -> pd.DataFrame:
+    """Interpolate epoch quantities to ping times; transducer position and height via the rotated lever arm."""
+    v, max_gap = cfg["vessel"], cfg["gnss"]["max_gap_s"]
+    t_src, t_q = epochs.time.to_numpy(), pings.time.to_numpy()
+    lin, ok = timebase.interp_at(t_src, epochs[["x", "y", "height", "roll_deg", "heave_m", "speed_ms"]].to_numpy(),
+                                 t_q, max_gap)
+    heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap)
+    rp_x, rp_y, rp_h, roll, heave, speed = lin.T
+    lever = motion.vessel_to_enu(v["transducer"], np.nan_to_num(heading), v["pitch_deg"], np.nan_to_num(roll))
+    out = pings.copy()
+    out["x"], out["y"] = rp_x + lever[:, 0], rp_y + lever[:, 1]
+    out["transducer_height_m"] = rp_h + lever[:, 2]
+    out["heading_deg"], out["roll_deg"], out["speed_ms"], out["heave_m"] = heading, roll, speed, heave
+    out["squat_m"] = motion.squat(speed, v["squat_coefficient"])
+    out["water_surface_m"] = water_surface_height(rp_h, heave, out["squat_m"].to_numpy(), v["waterline_z"])
+    out["positioned"] = ok & ok_h
+    return out
+
+
+def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame) -> tuple[Centreline, str]:
+    """The configured centreline, or one fitted from the track."""
+    c = cfg["centreline"]
+    if c["file"] is not None:
+        return Centreline.read(c["file"], crs, layer=c["layer"], reverse=c["reverse"]), str(c["file"])
+    line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"])
+    return (line.reversed() if c["reverse"] else line), "fitted from the track"
+
+
+def load_tide(cfg: SurveyConfig, centreline: Centreline, projector: Projector):
+    """Gauges located on the centreline and the along-river tide model (None for a constant level)."""
+    t = cfg["tide"]
+    if t["tables"] is None:
+        return [], None
+    gauges = read_tide_tables(t["tables"])
+    for g in gauges:
+        if not np.isfinite(g.chainage_m):
+            gx, gy = projector.forward([g.longitude_deg], [g.latitude_deg])
+            s, n, beyond = centreline.locate(gx, gy)
+            g.chainage_m = float(s[0])
+            g.extra["offset_m"] = float(n[0])
+            if beyond[0]:
+                log.warning("gauge %s lies beyond the ends of the centreline (offset %.0f m)", g.name, n[0])
+    gauges.sort(key=lambda g: g.chainage_m)
+    return gauges, RiverTide(gauges, [g.chainage_m for g in gauges], beyond=t["beyond_gauges"])
+
+
+def apply_qc(cfg: SurveyConfig, sound: pd.DataFrame, chainage_beyond: np.ndarray) -> np.ndarray:
+    """Integer flags per ping from every filter (before tide)."""
+    q, v = cfg["qc"], cfg["vessel"]
+    depth = sound.depth_raw_m.to_numpy()
+    flags = qc.depth_gate(depth, q["min_depth_m"], q["max_depth_m"])
+    flags[np.isnat(sound.time.to_numpy())] |= Flag.NO_TIME
+    draft = v["transducer"][2] - v["waterline_z"]
+    usable = flags == 0
+    echo = qc.multiple_echoes(sound.time.to_numpy(), depth, usable, draft=draft,
+                              window_s=q["multiple_echo_window_s"], tolerance=q["multiple_echo_tolerance"])
+    flags[echo] |= Flag.MULTIPLE_ECHO
+    flags[~sound.positioned.to_numpy()] |= Flag.NO_POSITION
+    flags[qc.stops(np.nan_to_num(sound.speed_ms.to_numpy(), nan=np.inf), q["stop_speed_ms"])] |= Flag.STOPPED
+    flags[chainage_beyond] |= Flag.BEYOND_CENTRELINE
+    return flags
+
+
+# --------------------------------------------------------------------------- process
+
+
+def process(config, outdir=None, *, overwrite: bool = False, progress: bool = False,
+            products=None) -> SurveyResult:
+    """Process one survey day described by ``survey.toml``; write products to ``outdir`` when given."""
+    cfg = config if isinstance(config, SurveyConfig) else load_config(config)
+    names = ["read sounder", "read GNSS", "position", "centreline", "QC", "tide", "reduce", "truth", "products"]
+    stage = _Stages(names, progress)
+    t_start = _time.perf_counter()
+    if outdir is not None:
+        from .products import check_outputs
+
+        check_outputs(outdir, overwrite=overwrite)
+
+    stage("read sounder")
+    pings, sounder_acc = load_pings(cfg)
+    stage("read GNSS")
+    antennas, gnss_acc = load_gnss(cfg)
+    port = antennas["port"]
+    crs = resolve_crs(cfg["survey"]["crs"], port["lon"], port["lat"])
+    projector = Projector(crs)
+
+    stage("position")
+    epochs = position_epochs(cfg, antennas, projector)
+    sound = position_pings(cfg, pings, epochs)
+
+    stage("centreline")
+    centreline, cl_source = load_centreline(cfg, crs, epochs)
+    s, n, beyond = centreline.locate(sound.x.to_numpy(), sound.y.to_numpy(), max_offset=cfg["qc"]["max_offset_m"])
+    sound["chainage_m"], sound["offset_m"] = s, n
+    es, _, _ = centreline.locate(epochs.x.to_numpy(), epochs.y.to_numpy())
+    epochs["chainage_m"] = es
+
+    stage("QC")
+    flags = apply_qc(cfg, sound, beyond)
+    t0 = epochs.time.iloc[0]
+    moving = ~qc.stops(np.nan_to_num(epochs.speed_ms.to_numpy()), cfg["qc"]["stop_speed_ms"])
+    epoch_pass, directions = qc.split_passes(timebase.seconds_since(epochs.time, t0), es, moving)
+    epochs["pass"] = epoch_pass
+    # a ping belongs to the pass of the epoch just before it
+    k = np.clip(np.searchsorted(epochs.time.to_numpy(), sound.time.to_numpy(), "right") - 1, 0, len(epochs) - 1)
+    sound["pass"] = np.where(sound.positioned, epoch_pass[k], 0)
+    sound["pass_name"] = [f"{p} {directions.get(p, '')}".strip() if p else "" for p in sound["pass"]]
+
+    stage("tide")
+    gauges, tide = load_tide(cfg, centreline, projector)
+    if tide is None:
+        level = np.full(len(sound), cfg["tide"]["constant_level_m"] or 0.0)
+    else:
+        res = tide.level(s, sound.time.to_numpy())
+        level = res.level_m
+        flags[(res.flags & TideFlag.BEYOND_GAUGES).astype(bool) & np.isfinite(level)] |= Flag.TIDE_HELD
+        flags[~np.isfinite(level) & np.isfinite(s)] |= Flag.NO_TIDE
+    sound["tide_m"] = level
+
+    stage("reduce")
+    red = reduce_soundings(sound.depth_raw_m.to_numpy(), sound.transducer_height_m.to_numpy(),
+                           sound.water_surface_m.to_numpy(), level)
+    for key, val in red.items():
+        sound[key] = val
+    sound["depth_cd_m"] = np.where(flags & (Flag.NO_DEPTH | Flag.NO_POSITION), np.nan, sound.depth_cd_m)
+    sound["flags"] = flags
+    sound["flag_names"] = qc.flag_names(flags)
+    good = (flags & qc.REJECTING) == 0
+    bin_m = cfg["qc"]["profile_bin_m"]
+    profile = bin_by_chainage(s[good], red["depth_cd_m"][good], sound.pass_name.to_numpy()[good], bin_m, name="depth_cd_m")
+    cd_ok = good & ((flags & Flag.STOPPED) == 0)
+    cd_profile = bin_by_chainage(s[cd_ok], red["cd_height_m"][cd_ok], sound.pass_name.to_numpy()[cd_ok],
+                                 cfg["qc"]["cd_bin_m"], name="cd_height_m")
+
+    stage("truth")
+    summary = _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges,
+                       directions, cd_profile, crs)
+    if cfg["truth"]["dir"] is not None:
+        from .truth import compare_with_truth
+
+        summary["truth"] = compare_with_truth(cfg["truth"]["dir"], sound, flags, directions, centreline)
+
+    result = SurveyResult(cfg, crs, sound, epochs, centreline, cl_source, gauges, tide, profile, cd_profile, summary)
+    stage("products")
+    summary["timings_s"] = stage.timings
+    if outdir is not None:
+        from .products import write_products
+
+        summary["processing_time_s"] = round(_time.perf_counter() - t_start, 2)
+        write_products(result, outdir, products=products)
+    stage.close()
+    return result
+
+
+def _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges, directions,
+             cd_profile, crs) -> dict:
+    t = sound.time.to_numpy()
+    per_flag = {f.name: int(((flags & f) != 0).sum()) for f in Flag}
+    rejected = int(((flags & Flag.NO_POSITION) != 0).sum())
+    usable = int(((flags & qc.REJECTING) == 0).sum())
+    passes = {}
+    for p, name in directions.items():
+        sel = sound["pass"].to_numpy() == p
+        if sel.any():
+            passes[f"{p} {name}"] = {
+                "start": str(t[sel].min()), "end": str(t[sel].max()), "pings": int(sel.sum()),
+                "chainage_km": [round(float(np.nanmin(sound.chainage_m[sel])) / 1000, 3),
+                                round(float(np.nanmax(sound.chainage_m[sel])) / 1000, 3)],
+            }
+    agreement = None
+    names = list(passes)
+    if len(names) >= 2:
+        ag = pass_agreement(cd_profile.rename(columns={"group": "group"}), "cd_height_m", names[0], names[1])
+        agreement = {"passes": names[:2], "per_5km": ag.round(4).to_dict(orient="records")}
+    return {
+        "survey": cfg["survey"]["name"],
+        "config": str(cfg.path),
+        "crs": crs.to_string(),
+        "time_span": {"start": str(np.nanmin(t)), "end": str(np.nanmax(t))},
+        "inputs": {"sounder": sounder_acc, "gnss": gnss_acc},
+        "pings": {
+            "total": int(len(sound)),
+            "soundings_layer": int(len(sound) - rejected),
+            "rejected_layer": rejected,
+            "usable": usable,
+            "flagged": int((flags != 0).sum()),
+            "per_flag": per_flag,
+            "reconciles": bool(len(sound) == sounder_acc["pings"] and len(sound) - rejected + rejected == len(sound)),
+        },
+        "passes": passes,
+        "centreline": {"source": cl_source, "length_m": round(float(centreline.length), 1)},
+        "gauges": [{"name": g.name, "chainage_m": round(g.chainage_m, 1), "events": int(len(g.times))} for g in gauges],
+        "cd_height_pass_agreement": agreement,
+    }

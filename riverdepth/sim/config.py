@@ -1,0 +1,163 @@
+"""Knobs of the simulated survey day (:class:`SimConfig`), with realistic defaults.
+
+Distances along the river (chainage) are in km in the knob names that say so, metres otherwise; times
+in seconds unless the name says minutes/hours; heights in metres (up positive). The defaults make the
+demo day: a 55 km tidal river near lon 117.3 E, lat 0.9 S, surveyed for about 9.5 h from 06:30 local
+(UTC+8), so the day crosses UTC midnight.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ..errors import ConfigError
+
+__all__ = ["SimConfig", "TIDE_SPEEDS_DEG_PER_H"]
+
+#: Angular speeds of the tidal constituents used (degrees per hour).
+TIDE_SPEEDS_DEG_PER_H = {
+    "M2": 28.9841042, "S2": 30.0000000, "N2": 28.4397295, "K1": 15.0410686, "O1": 13.9430356,
+    "M4": 57.9682084, "MS4": 58.9841042,
+}
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Every knob of :func:`riverdepth.simulate.simulate_day`; ``seed`` makes the output deterministic."""
+
+    seed: int = 2026
+    start_utc: str = "2026-03-13T22:30:00"  # 06:30 local (UTC+8): the day crosses UTC midnight on purpose
+
+    # --- sounder -------------------------------------------------------------------------------
+    sounder_hz: float = 5.0
+    sounder_latency_s: float = 0.35      # logger PC clock late vs GNSS time
+    sounder_jitter_s: float = 0.005      # + uniform 0..jitter on each logger stamp
+    sounder_noise_m: float = 0.03        # white noise on the depth below the transducer
+    dropout_fraction: float = 0.005      # of all pings, in short bursts (empty depth fields)
+    dropout_burst: tuple[int, int] = (1, 8)        # burst length range, pings
+    zero_dropout_fraction: float = 0.12  # of dropout bursts written as 0.00 instead of empty
+    second_echo_fraction: float = 0.03   # of pings inside the rough reach, in bursts
+    second_echo_burst: tuple[int, int] = (4, 30)
+    second_echo_noise_m: float = 0.06
+
+    # --- river geometry -----------------------------------------------------------------------
+    crs: str = "EPSG:32750"              # WGS 84 / UTM 50S
+    mouth_lon: float = 117.52
+    mouth_lat: float = -0.93
+    length_km: float = 55.0
+    mean_azimuth_deg: float = 288.0      # mean upstream direction, clockwise from grid north (WNW)
+    #: meanders: (wavelength m, amplitude rad, phase rad) of sinusoids of chainage in the azimuth
+    meanders: tuple[tuple[float, float, float], ...] = ((9000.0, 0.45, 0.4), (5200.0, 0.30, 2.1),
+                                                        (3100.0, 0.15, 4.0))
+    width_mouth_m: float = 900.0
+    width_head_m: float = 450.0
+    narrows_km: float = 32.0
+    narrows_width_m: float = 300.0
+    narrows_length_km: float = 1.6       # e-folding half-length of the narrows
+    bank_level_cd_m: float = 1.5         # bed height above CD at the banks (intertidal)
+    thalweg_depth_mouth_m: float = 7.5   # natural thalweg depth below CD
+    thalweg_depth_head_m: float = 6.0
+    narrows_scour_cd_m: float = -15.5    # thalweg in the narrows
+    outer_bank_shift: float = 0.4        # max thalweg shift towards the outer bank (fraction of half-width)
+    channel_end_km: float = 25.0         # dredged channel from the mouth to here
+    channel_width_m: float = 150.0
+    channel_level_cd_m: float = -8.0
+    channel_side_slope: float = 5.0      # 1:5 (horizontal:vertical)
+    channel_offset_fraction: float = -0.15  # channel centre offset as a fraction of width
+    shoal_km: float = 12.5
+    shoal_level_cd_m: float = -4.5
+    shoal_length_km: float = 0.45
+    dune_amplitude_m: float = 0.2
+    dune_wavelength_m: tuple[float, float] = (60.0, 120.0)
+
+    # --- chart datum and tide -----------------------------------------------------------------
+    cd_height_mouth_m: float = 48.0      # ellipsoidal height of chart datum at the mouth
+    cd_rise_m: float = 0.6               # ... rising smoothly over the river
+    mean_level_mouth_m: float = 1.95     # mean water level above CD at the mouth
+    mean_level_rise_m: float = 0.4       # river gradient: mean level above CD rises this much to the head
+    #: constituents at the mouth: (name, amplitude m, phase deg at the mouth)
+    constituents: tuple[tuple[str, float, float], ...] = (
+        ("M2", 1.00, 40.0), ("S2", 0.35, 75.0), ("N2", 0.20, 20.0), ("K1", 0.25, 150.0), ("O1", 0.18, 110.0))
+    m4_mouth_m: float = 0.05             # overtide, growing upstream; phase gives a faster rise than fall
+    m4_head_m: float = 0.15
+    ms4_head_m: float = 0.06             # compound tide, zero at the mouth
+    tide_head_factor: float = 0.6        # amplitude factor at the head (after slight amplification)
+    tide_amplification: float = 0.10     # peak extra amplification, around km 12
+    tide_wave_speed_mps: float = 9.0     # tidal wave speed at the mouth ...
+    tide_speed_efold_km: float = 60.0    # ... falling as exp(-s / this): lag grows non-linearly
+    current_amplitude_mps: float = 0.4   # along-river tidal current (for the ground speed)
+    #: gauges: (name, chainage km, offset as a fraction of width, positive = left bank facing upstream)
+    gauges: tuple[tuple[str, float, float], ...] = (
+        ("Kuala", 0.5, 0.40), ("Batu", 17.0, -0.42), ("Tenggara", 34.0, 0.38), ("Hulu", 52.0, -0.40))
+    tide_series_step_min: int = 10
+
+    # --- vessel -------------------------------------------------------------------------------
+    start_km: float = 54.0
+    turn_km: float = 1.0
+    end_km: float = 54.0
+    stop_km: float = 30.0
+    stop_minutes: float = 30.0
+    idle_start_s: float = 900.0          # logging before leaving
+    idle_end_s: float = 600.0            # logging after arriving
+    line_offset_fraction: float = 0.15   # downstream line at -f*width, upstream at +f*width
+    speed_through_water_mps: float = 3.6  # ~7 kn
+    turn_speed_factor: float = 0.7
+    acceleration_mps2: float = 0.03
+    port_antenna: tuple[float, float, float] = (0.0, -1.2, -2.8)
+    starboard_antenna: tuple[float, float, float] = (0.0, 1.2, -2.8)
+    transducer: tuple[float, float, float] = (1.0, 0.3, 0.6)
+    squat_coefficient: float = 0.006     # squat (m) = c * speed^2
+    rough_end_km: float = 8.0            # waves in km 0..this
+    roll_max_deg: float = 2.0
+    pitch_max_deg: float = 0.5
+    calm_motion_factor: float = 0.4      # roll/pitch scale outside the rough reach
+    heave_rough_m: float = 0.15
+    heave_calm_m: float = 0.02
+    crab_max_deg: float = 3.0
+
+    # --- GNSS ---------------------------------------------------------------------------------
+    gnss_sigma_h_m: float = 0.010        # per horizontal component, per antenna
+    gnss_sigma_v_m: float = 0.020
+    gnss_common_fraction: float = 0.7    # of the variance, shared by both antennas
+    gnss_common_tau_s: float = 150.0
+    outage_start_km: float | None = 44.0  # base outage starts when the downstream pass reaches this km
+    outage_minutes: float = 10.0
+    leap_seconds: int = 18               # GPST - UTC
+    geoid_separation_m: float = 50.0     # used in the NMEA GGA sentence
+    dgps_sigma_h_m: float = 0.5
+    dgps_sigma_v_m: float = 1.0
+    dgps_tau_s: float = 60.0
+
+    def __post_init__(self):
+        try:
+            np.datetime64(self.start_utc, "ns")
+        except ValueError:
+            raise ConfigError(f"SimConfig.start_utc = {self.start_utc!r} is not an ISO 8601 UTC time "
+                              "such as '2026-03-13T22:30:00'") from None
+        positive = ("sounder_hz", "length_km", "width_mouth_m", "width_head_m", "narrows_width_m",
+                    "speed_through_water_mps", "acceleration_mps2", "tide_wave_speed_mps", "outage_minutes")
+        for name in positive:
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"SimConfig.{name} = {getattr(self, name)!r} must be > 0")
+        if not 0 < self.turn_km < self.stop_km < self.start_km <= self.length_km:
+            raise ConfigError(f"SimConfig: need 0 < turn_km ({self.turn_km}) < stop_km ({self.stop_km}) "
+                              f"< start_km ({self.start_km}) <= length_km ({self.length_km})")
+        if not self.turn_km < self.end_km <= self.length_km:
+            raise ConfigError(f"SimConfig.end_km = {self.end_km} must lie in (turn_km, length_km]")
+        if self.sounder_hz != int(self.sounder_hz):
+            raise ConfigError(f"SimConfig.sounder_hz = {self.sounder_hz} must be a whole number of pings per "
+                              "second (1, 2, 5, 10, ...) so the 1 Hz GNSS epochs fall on pings")
+        if not 0 <= self.gnss_common_fraction <= 1:
+            raise ConfigError(f"SimConfig.gnss_common_fraction = {self.gnss_common_fraction} must be in [0, 1]")
+
+    def replace(self, **changes) -> "SimConfig":
+        """A copy with some knobs changed (unknown names raise ConfigError)."""
+        known = {f.name for f in fields(self)}
+        bad = sorted(set(changes) - known)
+        if bad:
+            raise ConfigError(f"SimConfig has no knob(s) {', '.join(bad)}")
+        from dataclasses import replace
+
+        return replace(self, **changes)

@@ -1,0 +1,67 @@
+"""One UTC time base: latency, seconds since an epoch, interpolation of sensor series to ping times.
+
+Interpolation never bridges a gap in the source longer than ``max_gap_s``: those query times come back
+NaN with ``ok = False`` so the caller can flag them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["apply_latency", "seconds_since", "sort_unique", "interp_at", "interp_angle_deg"]
+
+_NS = np.timedelta64(1, "ns")
+
+
+def apply_latency(t, latency_s: float) -> np.ndarray:
+    """Measurement time of records logged ``latency_s`` seconds after they were measured."""
+    return np.asarray(t, "datetime64[ns]") - np.timedelta64(int(round(latency_s * 1e9)), "ns")
+
+
+def seconds_since(t, epoch) -> np.ndarray:
+    """Float seconds of ``t`` since ``epoch`` (NaT → NaN); float64 keeps µs resolution over a day."""
+    t = np.asarray(t, "datetime64[ns]")
+    out = (t - np.datetime64(epoch, "ns")) / np.timedelta64(1, "s")
+    return np.where(np.isnat(t), np.nan, out)
+
+
+def sort_unique(t) -> tuple[np.ndarray, int]:
+    """Indices that sort ``t`` (stable) keeping the first of duplicated or NaT times; and how many were set aside."""
+    t = np.asarray(t, "datetime64[ns]")
+    order = np.argsort(t, kind="stable")
+    order = order[~np.isnat(t[order])]
+    keep = np.ones(order.size, bool)
+    keep[1:] = t[order][1:] != t[order][:-1]
+    return order[keep], int(t.size - keep.sum())
+
+
+def interp_at(t_src, values, t_query, max_gap_s: float):
+    """Linear interpolation of ``values`` (N,) or (N, k) at ``t_query``.
+
+    ``t_src`` must be sorted and unique (see :func:`sort_unique`). Returns ``(out, ok)``; ``ok`` is False
+    outside the source span, where the bracketing source samples are more than ``max_gap_s`` apart, or where
+    a bracketing value is NaN.
+    """
+    ts = seconds_since(t_src, t_src[0]) if len(t_src) else np.zeros(0)
+    tq = seconds_since(t_query, t_src[0]) if len(t_src) else np.full(len(t_query), np.nan)
+    values = np.asarray(values, float)
+    squeeze = values.ndim == 1
+    v = values[:, None] if squeeze else values
+    out = np.full((tq.size, v.shape[1]), np.nan)
+    if ts.size < 2:
+        return (out[:, 0] if squeeze else out), np.zeros(tq.size, bool)
+    j = np.clip(np.searchsorted(ts, tq, side="right"), 1, ts.size - 1)
+    t0, t1 = ts[j - 1], ts[j]
+    inside = np.isfinite(tq) & (tq >= ts[0]) & (tq <= ts[-1]) & (t1 - t0 <= max_gap_s)
+    f = np.where(inside, (tq - t0) / np.where(t1 > t0, t1 - t0, 1.0), 0.0)[:, None]
+    out = v[j - 1] * (1 - f) + v[j] * f
+    ok = inside & np.all(np.isfinite(out), axis=1)
+    out[~ok] = np.nan
+    return (out[:, 0] if squeeze else out), ok
+
+
+def interp_angle_deg(t_src, deg, t_query, max_gap_s: float):
+    """Interpolate an angle in degrees on the circle (359° → 1° passes through 0°); result in [0, 360)."""
+    rad = np.radians(np.asarray(deg, float))
+    cs, ok = interp_at(t_src, np.column_stack([np.cos(rad), np.sin(rad)]), t_query, max_gap_s)
+    return np.degrees(np.arctan2(cs[:, 1], cs[:, 0])) % 360.0, ok

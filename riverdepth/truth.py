@@ -1,0 +1,95 @@
+"""Errors of a processed survey day against a simulator truth folder (``truth/pings.csv``, ``truth.json``)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import qc
+from .errors import InputFormatError
+from .qc import Flag
+
+__all__ = ["compare_with_truth", "read_truth"]
+
+
+def read_truth(truth_dir) -> tuple[pd.DataFrame, dict]:
+    """Truth pings (indexed by ping number) and the truth metadata."""
+    truth_dir = Path(truth_dir)
+    pings = pd.read_csv(truth_dir / "pings.csv")
+    meta_path = truth_dir / "truth.json"
+    meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
+    return pings.set_index("ping"), meta
+
+
+def _stats(err) -> dict:
+    err = np.asarray(err, float)
+    err = err[np.isfinite(err)]
+    if err.size == 0:
+        return {"n": 0}
+    return {"n": int(err.size), "mean_m": round(float(err.mean()), 4), "rms_m": round(float(np.sqrt(np.mean(err ** 2))), 4),
+            "std_m": round(float(err.std()), 4), "max_abs_m": round(float(np.abs(err).max()), 4)}
+
+
+def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, centreline) -> dict:
+    """Accuracy of bed elevation, depth below CD, tide, chainage and QC against the truth."""
+    truth, meta = read_truth(truth_dir)
+    if len(truth) != len(sound):
+        raise InputFormatError(f"{truth_dir}: truth has {len(truth)} pings, the sounder log {len(sound)}")
+    tr = truth.loc[sound.ping.to_numpy()]
+    good_truth = (tr.status == "good").to_numpy()
+    accepted = (np.asarray(flags) & qc.REJECTING) == 0
+    use = accepted & good_truth
+    out = {
+        "bed_elevation": _stats(sound.bed_elevation_m.to_numpy()[use] - tr.bed_elevation_m.to_numpy()[use]),
+        "depth_cd": _stats(sound.depth_cd_m.to_numpy()[use] - tr.depth_cd_m.to_numpy()[use]),
+        "tide_at_boat": _stats(sound.tide_m.to_numpy()[use] - tr.tide_m.to_numpy()[use]),
+        "water_surface": _stats(sound.water_surface_m.to_numpy()[use] - tr.water_surface_m.to_numpy()[use]),
+        "cd_height_per_ping": _stats(sound.cd_height_m.to_numpy()[use] - tr.cd_height_m.to_numpy()[use]),
+        "horizontal_m": _stats(np.hypot(sound.x.to_numpy()[use] - tr.x_m.to_numpy()[use],
+                                        sound.y.to_numpy()[use] - tr.y_m.to_numpy()[use])),
+        "chainage": _stats(sound.chainage_m.to_numpy()[use] - tr.chainage_m.to_numpy()[use]),
+    }
+    noise = {k: meta[k] for k in ("gnss_vertical_std_m", "sounder_std_m") if k in meta}
+    if len(noise) == 2:
+        combined = float(np.hypot(noise["gnss_vertical_std_m"], noise["sounder_std_m"]))
+        out["injected_vertical_noise_m"] = {**noise, "combined_m": round(combined, 4)}
+        if out["bed_elevation"].get("n"):
+            out["bed_elevation"]["ratio_to_injected"] = round(out["bed_elevation"]["rms_m"] / combined, 3)
+    out["cross_section_chainage"] = _cross_section_agreement(sound, tr, use, directions)
+    # QC against truth: how many bad pings were caught, how many good ones flagged
+    bad = ~good_truth
+    depth_flags = (np.asarray(flags) & (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO)) != 0
+    out["qc"] = {
+        "bad_pings": int(bad.sum()),
+        "bad_caught": int((bad & depth_flags).sum()),
+        "good_pings": int(good_truth.sum()),
+        "good_flagged": int((good_truth & depth_flags).sum()),
+        "by_status": {st: {"n": int((tr.status == st).sum()), "flagged": int(((tr.status == st).to_numpy() & depth_flags).sum())}
+                      for st in sorted(tr.status.unique())},
+    }
+    return out
+
+
+def _cross_section_agreement(sound, tr, use, directions) -> dict:
+    """Chainage difference between passes for soundings on the same true cross-section (same true chainage)."""
+    down = [p for p, d in directions.items() if d == "downstream"]
+    up = [p for p, d in directions.items() if d == "upstream"]
+    if not down or not up:
+        return {}
+    pa = sound["pass"].to_numpy()
+    a = use & (pa == down[0]) & ((sound.flags.to_numpy() & Flag.STOPPED) == 0)
+    b = use & (pa == up[0]) & ((sound.flags.to_numpy() & Flag.STOPPED) == 0)
+    ta, tb = tr.chainage_m.to_numpy()[a], tr.chainage_m.to_numpy()[b]
+    ca, cb = sound.chainage_m.to_numpy()[a], sound.chainage_m.to_numpy()[b]
+    order = np.argsort(tb)
+    lo, hi = tb[order][0], tb[order][-1]
+    inside = (ta > lo) & (ta < hi)
+    diff = ca[inside] - np.interp(ta[inside], tb[order], cb[order])
+    if diff.size == 0:
+        return {}
+    return {"passes": [int(down[0]), int(up[0])], "n": int(diff.size),
+            "rms_m": round(float(np.sqrt(np.mean(diff ** 2))), 3), "p99_abs_m": round(float(np.percentile(np.abs(diff), 99)), 3),
+            "max_abs_m": round(float(np.abs(diff).max()), 3)}
