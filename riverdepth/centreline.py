@@ -148,7 +148,8 @@ class Centreline:
            line extended straight past its ends); offsets and chainages are averaged per pass and chainage
            bin, then across passes, so a pass counts once per bin however long the boat stayed there and
            the line lands midway between passes. These means are mapped back to x/y, resampled and smoothed.
-           Where only one pass covers a bin, the line follows that pass.
+           Each pass is interpolated across its own gaps (NaN gaps), so the line stays midway wherever two
+           passes overlap; where only one pass covers a stretch (e.g. the ends), it follows that pass.
 
         Smoothing is a Savitzky–Golay filter (cubic) over a window of ``smooth_m`` metres of arc length; it
         removes the boat's weaving while keeping river bends (little inward shift on bends, unlike a
@@ -444,13 +445,26 @@ def _fit(cls, x, y, crs, *, spacing: float, smooth_m: float, name: str) -> Centr
 
     for _ in range(2):
         chain, off, _b = line.locate(px, py, extend=True)
-        bins = np.floor(chain / spacing)
-        # per (pass, bin), then per bin: each pass counts once however long the boat stayed
-        span = int(bins.max() - bins.min()) + 1
-        key = pass_id * span + (bins - bins.min()).astype(np.int64)
-        ukey, mc, mo = _group_mean(key, chain, off)
-        ubin, bc, bo = _group_mean(ukey % span, mc, mo)
-        if ubin.size < 2:
+        bins = np.floor(chain / spacing).astype(np.int64)
+        b0 = int(bins.min())
+        span = int(bins.max()) - b0 + 1
+        # per (pass, bin) means: each pass counts once per bin however long the boat stayed there
+        ukey, mc, mo = _group_mean(pass_id * span + (bins - b0), chain, off)
+        upass, ubin = ukey // span, ukey % span
+        # each pass is interpolated over its own gaps (NaN gaps, a bin skipped at speed), so a bin inside
+        # the range of two passes always sees both and the line does not jump to one of them
+        sum_c = np.zeros(span)
+        sum_o = np.zeros(span)
+        cnt = np.zeros(span)
+        for k in np.unique(upass):  # per pass
+            m = upass == k
+            grid = np.arange(ubin[m][0], ubin[m][-1] + 1)
+            sum_c[grid] += np.interp(grid, ubin[m], mc[m])
+            sum_o[grid] += np.interp(grid, ubin[m], mo[m])
+            cnt[grid] += 1
+        used = cnt > 0
+        bc, bo = sum_c[used] / cnt[used], sum_o[used] / cnt[used]
+        if bc.size < 2:
             raise CentrelineError("fit: the track collapses to fewer than 2 chainage bins")
         nx, ny = line.point_at(bc, bo, extend=True)
         lx, ly = _smooth_resample(nx, ny, spacing, smooth_m)

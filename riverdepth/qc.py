@@ -57,21 +57,28 @@ def multiple_echoes(time, depth, usable, *, draft: float = 0.0, window_s: float 
     """Boolean mask of soundings that look like the 2nd/3rd echo of the local depth.
 
     A k-th echo travels k times between bed and surface, so its apparent depth below the transducer is
-    about k·(d + draft) − draft. The local depth is a centred rolling median over ``window_s``, recomputed
-    without the echoes found so far (bursts of echoes otherwise drag the median up).
+    about k·(d + draft) − draft. The local depth is a centred rolling lower quartile over ``window_s`` (robust while
+    echoes fill up to three quarters of the window), recomputed without the echoes found so far.
+    Pings without a time are never flagged here.
     """
-    depth = np.asarray(depth, float)
-    found = np.zeros(depth.shape, bool)
-    index = pd.DatetimeIndex(np.asarray(time, "datetime64[ns]"))
+    time = np.asarray(time, "datetime64[ns]")
+    timed = np.flatnonzero(~np.isnat(time))
+    order = timed[np.argsort(time[timed], kind="stable")]
+    d = np.asarray(depth, float)[order]
+    use = np.asarray(usable, bool)[order]
+    found = np.zeros(d.shape, bool)
+    index = pd.DatetimeIndex(time[order])
     for _ in range(iterations):
-        series = pd.Series(np.where(usable & ~found, depth, np.nan), index=index)
-        local = series.rolling(f"{window_s}s", center=True, min_periods=3).median().to_numpy()
-        ratio = (depth + draft) / (local + draft)
-        new = usable & ~found & ((np.abs(ratio - 2) < 2 * tolerance) | (np.abs(ratio - 3) < 3 * tolerance))
+        series = pd.Series(np.where(use & ~found, d, np.nan), index=index)
+        local = series.rolling(f"{window_s}s", center=True, min_periods=3).quantile(0.25).to_numpy()
+        ratio = (d + draft) / (local + draft)
+        new = use & ~found & ((np.abs(ratio - 2) < 2 * tolerance) | (np.abs(ratio - 3) < 3 * tolerance))
         if not new.any():
             break
         found |= new
-    return found
+    out = np.zeros(time.shape, bool)
+    out[order] = found
+    return out
 
 
 def stops(speed_ms, stop_speed: float) -> np.ndarray:

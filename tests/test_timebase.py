@@ -1,0 +1,46 @@
+"""Tests for riverdepth.timebase: latency, interpolation with gap limits, angles on the circle."""
+
+import numpy as np
+import pytest
+
+from riverdepth import timebase
+
+T0 = np.datetime64("2026-03-13T23:59:58", "ns")
+
+
+def _t(sec):
+    return T0 + (np.asarray(sec, float) * 1e9).astype("timedelta64[ns]")
+
+
+def test_latency_moves_time_back():
+    """A record logged 0.35 s late was measured 0.35 s earlier."""
+    assert timebase.apply_latency(_t([1.0]), 0.35)[0] == _t([0.65])[0]
+
+
+def test_linear_interpolation_across_midnight():
+    """A linear quantity interpolates exactly, across a UTC midnight."""
+    src = _t(np.arange(0, 10.0))
+    out, ok = timebase.interp_at(src, 2.0 * np.arange(10.0), _t([0.5, 3.25, 9.0]), max_gap_s=3)
+    np.testing.assert_allclose(out, [1.0, 6.5, 18.0])
+    assert ok.all()
+
+
+def test_gap_and_outside_span_are_flagged_not_bridged():
+    """Queries in a gap longer than max_gap_s, or outside the span, are NaN and not ok."""
+    sec = np.r_[np.arange(0, 5.0), np.arange(20, 25.0)]
+    out, ok = timebase.interp_at(_t(sec), sec, _t([2.5, 10.0, 22.5, -1.0, 30.0]), max_gap_s=3)
+    assert ok.tolist() == [True, False, True, False, False]
+    assert np.isnan(out[[1, 3, 4]]).all()
+
+
+def test_heading_interpolates_on_the_circle():
+    """Midway between 350° and 10° is 0°, not 180°."""
+    h, ok = timebase.interp_angle_deg(_t([0, 1]), [350.0, 10.0], _t([0.5]), max_gap_s=2)
+    assert ok[0] and min(h[0], 360 - h[0]) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_sort_unique_sets_duplicates_and_nat_aside():
+    """Duplicated and NaT times are counted, the rest sorted stably."""
+    t = np.array(["2026-01-01T00:00:02", "2026-01-01T00:00:01", "NaT", "2026-01-01T00:00:01"], "datetime64[ns]")
+    order, dropped = timebase.sort_unique(t)
+    assert order.tolist() == [1, 0] and dropped == 2
