@@ -136,29 +136,36 @@ class Centreline:
             name: str = "centreline") -> "Centreline":
         """Fit a centreline to a survey track (time-ordered positions in metres, NaN gaps allowed).
 
-        Algorithm (simple and robust, for tracks of one or more passes along the river):
+        Algorithm (simple and robust, for a track of one or more passes along the river); ``h`` below is
+        the pass hysteresis ``max(smooth_m, 4·spacing)``:
 
-        1. Passes. Positions are projected on the track's main axis (first principal component). The track
-           is split into passes where its along-axis motion reverses by more than ``max(smooth_m,
-           4·spacing)`` (hysteresis: stops, jitter and small manoeuvres do not split a pass).
-        2. First guess from the pass of largest along-axis extent: its points are averaged in bins of
-           ``spacing`` along the axis (a stop collapses into one bin), then resampled every ``spacing``
-           metres of arc length and smoothed.
-        3. Centring (twice): every track point is located on the current line (chainage and offset, the
-           line extended straight past its ends); offsets and chainages are averaged per pass and chainage
-           bin, then across passes, so a pass counts once per bin however long the boat stayed there and
-           the line lands midway between passes. These means are mapped back to x/y, resampled and smoothed.
-           Each pass is interpolated across its own gaps (NaN gaps), so the line stays midway wherever two
-           passes overlap; where only one pass covers a stretch (e.g. the ends), it follows that pass.
+        1. Passes. Positions are projected on the track's main axis (first principal component) and the
+           track is split into passes where that coordinate turns back by more than ``h`` from its running
+           extreme (stops, jitter and small manoeuvres do not split a pass); the cut is at the extreme.
+        2. First guess: the pass of largest along-axis extent, less ``h/2`` at an end where it turns into
+           another pass, averaged in bins of ``spacing`` along the axis (a stop collapses into one bin),
+           resampled every ``spacing`` metres of arc length and smoothed.
+        3. Centring, done twice: every point is located on the current line (the line extended straight
+           past its ends, so the line can grow) and the passes are split again along that chainage, so a
+           turn is cut at its apex. Mean chainage and offset are taken per pass and chainage bin — a pass
+           counts once per bin however long the boat stayed there — each pass is interpolated across its
+           own gaps, and the passes present in a bin are averaged: the line lands midway between passes.
+           The means are mapped back to x/y (the end bins reach the first and last point), resampled and
+           smoothed. Points in a turn (within r of the apex chainage, r = half the distance between the
+           two passes' median offsets, the radius of a U-turn across the river) are left out, since a turn
+           crosses the river and centres nothing: the line ends about r short of a U-turn's apex.
+           Where only one pass covers a stretch, the line follows that pass.
 
-        Smoothing is a Savitzky–Golay filter (cubic) over a window of ``smooth_m`` metres of arc length; it
-        removes the boat's weaving while keeping river bends (little inward shift on bends, unlike a
-        moving average). The main axis assumes the river does not turn back on itself by more than 90°
-        over the surveyed reach; for a longer, winding reach, fit pieces or load a drawn centreline.
+        Smoothing is a Savitzky–Golay filter (cubic) over a window of ``smooth_m`` metres of arc length: it
+        removes the boat's weaving but keeps river bends (a moving average would cut bends inwards).
+        The main axis assumes the river does not turn back by more than 90° from its overall direction over
+        the surveyed reach; for a long winding reach, fit pieces or load a drawn centreline.
 
         Orientation: the line runs the way the boat travelled on the first long pass (the first whose
-        along-axis extent is at least half of the largest). A day that starts by going upstream thus gives
-        a mouth→upstream line; otherwise call :meth:`reversed`.
+        along-axis extent is at least half the largest). A day that starts by going upstream thus gives a
+        mouth→upstream line; otherwise call :meth:`reversed`.
+
+        Raises :class:`CentrelineError` for a track too short or the fitted line unusable (self-crossing).
         """
         return _fit(cls, x, y, crs, spacing=float(spacing), smooth_m=float(smooth_m), name=name)
 
@@ -393,6 +400,23 @@ def _split_passes(s: np.ndarray, hysteresis: float) -> np.ndarray:
     return np.searchsorted(np.asarray(cut_idx, dtype=np.int64), np.arange(s.size), side="right")
 
 
+def _turn_points(chain, off, pass_id, spacing: float, hyst: float) -> np.ndarray:
+    """Mask of the points in the turns between passes (they cross the river and centre nothing).
+
+    At a turn between passes a and b, at apex chainage L0, the points of a and b within r of L0 are
+    turn points, with r = half the distance between the passes' median offsets (the turning radius of
+    a U-turn from one side to the other), at least ``spacing`` and at most ``hyst``.
+    """
+    turn = np.zeros(chain.size, bool)
+    for c in np.flatnonzero(np.diff(pass_id)) + 1:  # per turn
+        a, b = pass_id[c - 1], pass_id[c]
+        in_a, in_b = pass_id == a, pass_id == b
+        r = np.clip(abs(np.median(off[in_a]) - np.median(off[in_b])) / 2.0, spacing, hyst)
+        side = 1.0 if chain[c] > np.median(chain[in_a]) else -1.0  # apex is a maximum or a minimum
+        turn |= (in_a | in_b) & (side * (chain - chain[c]) > -r)
+    return turn
+
+
 def _group_mean(keys: np.ndarray, *values: np.ndarray):
     """Unique ``keys`` and the mean of each of ``values`` per key."""
     uniq, inv = np.unique(keys, return_inverse=True)
@@ -433,7 +457,17 @@ def _fit(cls, x, y, crs, *, spacing: float, smooth_m: float, name: str) -> Centr
 
     # first guess: the longest pass, binned along the axis
     sel = pass_id == best
-    _, gx, gy, gs = _group_mean(np.floor(s[sel] / spacing), px[sel], py[sel], s[sel])
+    sb = s[sel]
+    lo, hi = sb.min(), sb.max()
+    # leave out the half-turns at its ends (a turn crosses the river), keeping at least half the pass
+    trim = min(hyst / 2.0, (hi - lo) / 4.0)
+    keep = np.ones(sb.size, bool)
+    if best > 0:
+        keep &= np.abs(sb - sb[0]) > trim
+    if best < npass - 1:
+        keep &= np.abs(sb - sb[-1]) > trim
+    sel = np.flatnonzero(sel)[keep]
+    _, gx, gy = _group_mean(np.floor(s[sel] / spacing), px[sel], py[sel])
     if gx.size < 2:
         raise CentrelineError("fit: the longest pass covers fewer than 2 bins; use a smaller spacing")
     lx, ly = _smooth_resample(gx, gy, spacing, smooth_m)
@@ -445,11 +479,16 @@ def _fit(cls, x, y, crs, *, spacing: float, smooth_m: float, name: str) -> Centr
 
     for _ in range(2):
         chain, off, _b = line.locate(px, py, extend=True)
+        pass_id = _split_passes(chain, hyst)  # along the river now: a turn is cut at its apex
+        use = ~_turn_points(chain, off, pass_id, spacing, hyst)
+        if use.sum() < 3:
+            use[:] = True
+        chain, off, pid = chain[use], off[use], pass_id[use]
         bins = np.floor(chain / spacing).astype(np.int64)
         b0 = int(bins.min())
         span = int(bins.max()) - b0 + 1
         # per (pass, bin) means: each pass counts once per bin however long the boat stayed there
-        ukey, mc, mo = _group_mean(pass_id * span + (bins - b0), chain, off)
+        ukey, mc, mo = _group_mean(pid * span + (bins - b0), chain, off)
         upass, ubin = ukey // span, ukey % span
         # each pass is interpolated over its own gaps (NaN gaps, a bin skipped at speed), so a bin inside
         # the range of two passes always sees both and the line does not jump to one of them
@@ -464,6 +503,7 @@ def _fit(cls, x, y, crs, *, spacing: float, smooth_m: float, name: str) -> Centr
             cnt[grid] += 1
         used = cnt > 0
         bc, bo = sum_c[used] / cnt[used], sum_o[used] / cnt[used]
+        bc[0], bc[-1] = chain.min(), chain.max()  # reach the first and last point, not the bin means
         if bc.size < 2:
             raise CentrelineError("fit: the track collapses to fewer than 2 chainage bins")
         nx, ny = line.point_at(bc, bo, extend=True)
