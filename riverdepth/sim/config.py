@@ -58,7 +58,7 @@ class SimConfig:
     narrows_length_km: float = 1.6       # e-folding half-length of the narrows
     bank_level_cd_m: float = 1.5         # bed height above CD at the banks (intertidal)
     thalweg_depth_mouth_m: float = 7.5   # natural thalweg depth below CD
-    thalweg_depth_head_m: float = 6.0
+    thalweg_depth_head_m: float = 5.0
     narrows_scour_cd_m: float = -15.5    # thalweg in the narrows
     outer_bank_shift: float = 0.4        # max thalweg shift towards the outer bank (fraction of half-width)
     channel_end_km: float = 25.0         # dredged channel from the mouth to here
@@ -85,7 +85,7 @@ class SimConfig:
     ms4_head_m: float = 0.06             # compound tide, zero at the mouth
     tide_head_factor: float = 0.6        # amplitude factor at the head (after slight amplification)
     tide_amplification: float = 0.10     # peak extra amplification, around km 12
-    tide_wave_speed_mps: float = 9.0     # tidal wave speed at the mouth ...
+    tide_wave_speed_mps: float = 8.5     # tidal wave speed at the mouth ...
     tide_speed_efold_km: float = 60.0    # ... falling as exp(-s / this): lag grows non-linearly
     current_amplitude_mps: float = 0.4   # along-river tidal current (for the ground speed)
     #: gauges: (name, chainage km, offset as a fraction of width, positive = left bank facing upstream)

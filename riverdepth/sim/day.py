@@ -1,0 +1,258 @@
+"""One simulated survey day: the truth (river, tide, boat) sampled by the instruments and written as
+raw files plus the truth the processing can be scored against. See :func:`simulate_day` for the layout.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time as _time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.signal import lfilter
+
+from ..io.atomic import atomic_path, atomic_write_text
+from ..io.ppk import write_pos
+from ..io.tides import Gauge, write_tide_tables
+from .boat import Track, outage_span, simulate_track, vessel_to_enu
+from .config import SimConfig
+from .formats import nav_lines, pings_csv_text, sounder_lines, survey_toml_text, write_lines
+from .river import River
+
+__all__ = ["SimResult", "simulate_day"]
+
+log = logging.getLogger(__name__)
+_SEC = np.timedelta64(1_000_000_000, "ns")
+
+
+@dataclass(frozen=True)
+class SimResult:
+    """What :func:`simulate_day` wrote: ``paths`` by role, the true ``river``, ``stats`` (also in truth.json)."""
+
+    outdir: Path
+    paths: dict
+    river: River
+    stats: dict
+    config: SimConfig
+    track: Track
+
+
+def _ar1(rng, n: int, tau_s: float, sigma: float, dt: float = 1.0):
+    """Stationary AR(1) (first-order Gauss-Markov) series, correlation time ``tau_s``, std ``sigma``."""
+    if n == 0:
+        return np.zeros(0)
+    rho = np.exp(-dt / tau_s)
+    e = rng.standard_normal(n) * sigma * np.sqrt(1.0 - rho * rho)
+    e[0] = rng.standard_normal() * sigma
+    return lfilter([1.0], [1.0, -rho], e)
+
+
+def _bursts(rng, eligible: np.ndarray, fraction: float, lengths: tuple[int, int]):
+    """Mark bursts of consecutive eligible samples covering about ``fraction`` of them.
+
+    Returns (mask over all samples, burst id per sample or −1).
+    """
+    idx = np.flatnonzero(eligible)
+    mask, ids = np.zeros(eligible.size, bool), np.full(eligible.size, -1)
+    lo, hi = lengths
+    nb = min(rng.poisson(fraction * idx.size / (0.5 * (lo + hi)) if idx.size else 0), idx.size)
+    if nb == 0:
+        return mask, ids
+    starts = np.sort(rng.choice(idx.size, nb, replace=False))
+    ends = np.minimum(starts + rng.integers(lo, hi + 1, nb), idx.size)
+    mark = np.zeros(idx.size + 1, int)
+    np.add.at(mark, starts, 1)
+    np.add.at(mark, ends, -1)
+    inside = np.cumsum(mark)[:-1] > 0
+    first = np.zeros(idx.size, int)
+    first[starts] = 1
+    mask[idx[inside]] = True
+    ids[idx[inside]] = (np.cumsum(first) - 1)[inside]
+    return mask, ids
+
+
+def _iso_ms(t) -> str:
+    return str(np.datetime_as_string(np.datetime64(t, "ns"), unit="ms")) + "Z"
+
+
+def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> SimResult:
+    """Simulate one survey day and write it to ``outdir`` (created; existing files are replaced).
+
+    Layout: ``survey.toml``, ``centreline.csv`` (50 m vertices of the true centreline, WGS 84),
+    ``tide_tables/`` (high/low waters of the true level at each gauge), ``raw/gnss_port.pos`` and
+    ``raw/gnss_stbd.pos`` (RTKLIB llh, GPST, 1 Hz, one base outage), ``raw/nav.nmea`` (DGPS GGA/RMC/ZDA
+    at 1 Hz, CRLF), ``raw/sounder.log`` (logger-stamped DPT+DBT per ping) and ``truth/`` (pings.csv,
+    centreline_true.csv, tide_series/, truth.json). ``progress`` is an optional callable(stage: str).
+    """
+    t_run = _time.perf_counter()
+    c = config
+    out = Path(outdir)
+    step = progress if progress is not None else (lambda stage: None)
+    rng_boat, rng_gnss, rng_nav, rng_sounder = (np.random.default_rng(s) for s in np.random.SeedSequence(c.seed).spawn(4))
+    paths: dict[str, Path] = {}
+
+    step("river")
+    river = River(c)
+    step("track")
+    tr = simulate_track(river, c, rng_boat)
+    n_ping = tr.time.size
+    outage = outage_span(tr, c)
+    out.mkdir(parents=True, exist_ok=True)
+
+    # ---- transducer and the true bed under it (vertical beam) ----------------------------------
+    step("sounder")
+    e, nn, u = vessel_to_enu(c.transducer, tr.heading, tr.pitch, tr.roll)
+    xt, yt, zt = tr.x + e, tr.y + nn, tr.z + u
+    st, ot = river.to_sn(xt, yt, s0=tr.s, iterations=3)
+    cd_t = river.cd_height(st)
+    bed = cd_t + river.bed_cd(st, ot)
+    tide_t = river.tide(st, tr.time)
+    ws_t = cd_t + tide_t
+    d_true = zt - bed
+
+    depth = d_true + rng_sounder.normal(0.0, c.sounder_noise_m, n_ping)
+    drop, drop_id = _bursts(rng_sounder, np.ones(n_ping, bool), c.dropout_fraction, c.dropout_burst)
+    zero_bursts = rng_sounder.random(int(drop_id.max()) + 1 if drop.any() else 0) < c.zero_dropout_fraction
+    zero = drop & zero_bursts[np.maximum(drop_id, 0)] if drop.any() else np.zeros(n_ping, bool)
+    rough = (st < c.rough_end_km * 1000.0) & ~drop
+    echo, _ = _bursts(rng_sounder, rough, c.second_echo_fraction, c.second_echo_burst)
+    depth = np.where(echo, 2.0 * d_true + rng_sounder.normal(0.0, c.second_echo_noise_m, n_ping), depth)
+    depth = np.where(drop, np.nan, depth)
+    status = np.where(drop, "dropout", np.where(echo, "second_echo", "good"))
+    jitter = rng_sounder.uniform(0.0, c.sounder_jitter_s, n_ping)
+    t_log = tr.time + np.round((c.sounder_latency_s + jitter) * 1e9).astype("timedelta64[ns]")
+    paths["sounder"] = out / "raw" / "sounder.log"
+    write_lines(paths["sounder"], sounder_lines(t_log, depth, zero))
+
+    # ---- antennas: PPK .pos (cm noise, common + independent parts) and DGPS NMEA --------------
+    step("gnss")
+    hz = int(c.sounder_hz)
+    k1 = np.arange(0, n_ping, hz)  # whole UTC (= whole GPS) seconds
+    t1 = tr.time[k1]
+    ne = k1.size
+    has = np.ones(ne, bool)
+    if outage is not None:
+        has = ~((t1 > outage[0]) & (t1 < outage[1]))
+    proj = river.projector
+    sig_h, sig_v, fc = c.gnss_sigma_h_m, c.gnss_sigma_v_m, c.gnss_common_fraction
+    common = [_ar1(rng_gnss, ne, c.gnss_common_tau_s, np.sqrt(fc) * s) for s in (sig_h, sig_h, sig_v)]
+    antennas = {}
+    for key, name, off in (("port_pos", "gnss_port.pos", c.port_antenna), ("stbd_pos", "gnss_stbd.pos", c.starboard_antenna)):
+        ae, an, au = vessel_to_enu(off, tr.heading, tr.pitch, tr.roll)
+        ax, ay, az = tr.x + ae, tr.y + an, tr.z + au
+        antennas[key] = (ax, ay, az)
+        white = [rng_gnss.normal(0.0, np.sqrt(1.0 - fc) * s, ne) for s in (sig_h, sig_h, sig_v)]
+        px, py, pz = (a[k1] + cm + w for a, cm, w in zip((ax, ay, az), common, white))
+        lon, lat = proj.inverse(px, py)
+        smooth = [_ar1(rng_gnss, ne, 600.0, 1.0) for _ in range(6)]
+        sdn = np.clip(0.010 * (1 + 0.12 * smooth[0]), 0.006, 0.016)
+        sde = np.clip(0.010 * (1 + 0.12 * smooth[1]), 0.006, 0.016)
+        sdu = np.clip(0.020 * (1 + 0.12 * smooth[2]), 0.012, 0.032)
+        nsat = np.clip(np.round(13 + 2.0 * smooth[3]), 10, 16)
+        ratio = np.round(np.clip(10 ** (1.5 + 0.35 * smooth[4]), 10.0, 99.0), 1)
+        sdne = 0.003 * np.tanh(smooth[5])
+        paths[key] = out / "raw" / name
+        gpst = t1 + np.timedelta64(c.leap_seconds, "s")
+        h = has
+        with atomic_path(paths[key]) as tmp:
+            write_pos(tmp, gpst[h], lat[h], lon[h], pz[h], np.ones(h.sum(), int), nsat[h], sdn[h], sde[h], sdu[h],
+                      sdne=sdne[h], sdeu=-0.5 * sdne[h], sdun=0.4 * sdne[h], ratio=ratio[h],
+                      extra_header=(f"inp file  : rover_{name[5:9]}.obs", "inp file  : base.obs", "inp file  : brdc.nav"))
+
+    step("nmea")
+    ax, ay, az = antennas["port_pos"]
+    dgps = [_ar1(rng_nav, ne, c.dgps_tau_s, s) for s in (c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_v_m)]
+    lon, lat = proj.inverse(ax[k1] + dgps[0], ay[k1] + dgps[1])
+    dt = 1.0 / hz
+    vx = np.gradient(ax, dt)[k1] + rng_nav.normal(0.0, 0.03, ne)
+    vy = np.gradient(ay, dt)[k1] + rng_nav.normal(0.0, 0.03, ne)
+    conv = proj.grid_convergence_deg(lon, lat)
+    cog = np.mod(np.rad2deg(np.arctan2(vx, vy)) + conv, 360.0)
+    sats = np.clip(np.round(11 + 1.8 * _ar1(rng_nav, ne, 900.0, 1.0)), 8, 14)
+    hdop = np.clip(0.8 + 0.08 * _ar1(rng_nav, ne, 600.0, 1.0), 0.6, 1.2)
+    age = 1.0 + (np.arange(ne) % 5)
+    paths["nmea"] = out / "raw" / "nav.nmea"
+    write_lines(paths["nmea"], nav_lines(t1, lat, lon, az[k1] + dgps[2] - c.geoid_separation_m, c.geoid_separation_m,
+                                         sats, hdop, age, np.hypot(vx, vy), cog), eol="\r\n")
+
+    # ---- tide tables (from the truth at each gauge) and the true series ------------------------
+    step("tide")
+    day = np.timedelta64(1, "D")
+    t_lo, t_hi = tr.time[0] - day, tr.time[-1] + day
+    gauges = []
+    series_step = np.timedelta64(int(c.tide_series_step_min), "m")
+    t_series = np.arange(np.datetime64(t_lo, "h"), np.datetime64(t_hi, "h") + np.timedelta64(1, "h"), series_step).astype("datetime64[ns]")
+    for g in river.gauges:
+        te, he, ke = river.tide_extremes(g.chainage_m, t_lo, t_hi)
+        gauges.append(Gauge(g.name, g.latitude_deg, g.longitude_deg, "CD", te, np.round(he, 2), ke))
+        level = river.tide(g.chainage_m, t_series)
+        p = out / "truth" / "tide_series" / f"{g.name}.csv"
+        rows = [f"{a}Z,{b:.4f}" for a, b in zip(np.datetime_as_string(t_series, unit="m").tolist(), level.tolist())]
+        write_lines(p, ["time_utc,level_m", *rows])
+        paths[f"tide_series_{g.name}"] = p
+    write_tide_tables(out / "tide_tables", gauges,
+                      header_comment=f"riverdepth simulate (seed {c.seed}): high/low waters of the true level, UTC, m above CD")
+    paths["tide_tables"] = out / "tide_tables"
+
+    # ---- centrelines, truth table, metadata ---------------------------------------------------
+    step("truth")
+    L = river.length_m
+    s50 = np.unique(np.concatenate([np.arange(0.0, L, 50.0), [L]]))
+    lon50, lat50 = proj.inverse(*river.point_at(s50))
+    names = ["Mouth", *(str(i) for i in range(1, s50.size - 1)), "Head"]
+    paths["centreline"] = out / "centreline.csv"
+    write_lines(paths["centreline"], ["name,latitude_deg,longitude_deg",
+                                      *(f"{a},{b:.7f},{d:.7f}" for a, b, d in zip(names, lat50.tolist(), lon50.tolist()))])
+    lon10, lat10 = proj.inverse(river.x, river.y)
+    paths["centreline_true"] = out / "truth" / "centreline_true.csv"
+    write_lines(paths["centreline_true"], ["x_m,y_m,chainage_m,latitude_deg,longitude_deg",
+                                           *(f"{a:.3f},{b:.3f},{s:.1f},{la:.8f},{lo:.8f}" for a, b, s, la, lo in
+                                             zip(river.x.tolist(), river.y.tolist(), river.chainage.tolist(),
+                                                 lat10.tolist(), lon10.tolist()))])
+    paths["pings"] = out / "truth" / "pings.csv"
+    atomic_write_text(paths["pings"], pings_csv_text(tr.time, xt, yt, st, ot, bed, ws_t, tide_t, cd_t, status))
+
+    counts = {"pings": int(n_ping), "good": int((status == "good").sum()), "dropout": int(drop.sum()),
+              "dropout_zero": int(zero.sum()), "second_echo": int(echo.sum())}
+    stats = {
+        "generator": "riverdepth simulate",
+        "seed": c.seed,
+        "crs": river.crs,
+        "start_utc": _iso_ms(tr.time[0]),
+        "end_utc": _iso_ms(tr.time[-1]),
+        "duration_h": round(float(tr.t_s[-1]) / 3600.0, 4),
+        "river_length_m": L,
+        "sounder": {"hz": c.sounder_hz, "latency_s": c.sounder_latency_s, "jitter_s": [0.0, c.sounder_jitter_s],
+                    "noise_sigma_m": c.sounder_noise_m, "beam": "vertical, under the transducer's true x, y",
+                    "depth_quantum_m": 0.01, "dpt_offset_field_m": 0.0},
+        "counts": counts,
+        "gnss": {"pos_epochs": int(has.sum()), "nmea_epochs": int(ne), "time_system_pos": "GPST",
+                 "leap_seconds": c.leap_seconds, "sigma_h_m": sig_h, "sigma_v_m": sig_v,
+                 "common_fraction_of_variance": fc, "common_tau_s": c.gnss_common_tau_s,
+                 "dgps_sigma_h_m": c.dgps_sigma_h_m, "dgps_sigma_v_m": c.dgps_sigma_v_m,
+                 "geoid_separation_m": c.geoid_separation_m},
+        "base_outage": None if outage is None else {
+            "last_epoch_before_utc": _iso_ms(outage[0]), "first_epoch_after_utc": _iso_ms(outage[1]),
+            "gap_s": float((outage[1] - outage[0]) / _SEC), "missing_epochs": int(ne - has.sum())},
+        "vessel": {"port_antenna": list(c.port_antenna), "starboard_antenna": list(c.starboard_antenna),
+                   "transducer": list(c.transducer), "waterline_z": 0.0, "squat_coefficient": c.squat_coefficient,
+                   "squat_speed": "ground speed of the reference point",
+                   "rotation": "R = Rz(heading)·Ry(pitch)·Rx(roll), vessel (x fwd, y stbd, z down) → NED, then ENU",
+                   "roll_max_deg": c.roll_max_deg, "pitch_max_deg": c.pitch_max_deg,
+                   "heave_rough_m": c.heave_rough_m, "heave_calm_m": c.heave_calm_m,
+                   "rough_reach_km": [0.0, c.rough_end_km]},
+        "events": {k: [_iso_ms(a), _iso_ms(b)] for k, (a, b) in tr.events.items()},
+        "gauges": [{**asdict(g), "n_extremes": int(gg.times.size)} for g, gg in zip(river.gauges, gauges)],
+        "tide": {"lag_at_gauges_h": [round(float(river.tide_lag_s(g.chainage_m)) / 3600.0, 4) for g in river.gauges],
+                 "tables_span_utc": [_iso_ms(t_lo), _iso_ms(t_hi)]},
+    }
+    paths["truth_json"] = out / "truth" / "truth.json"
+    atomic_write_text(paths["truth_json"], json.dumps(stats, indent=2) + "\n")
+    paths["survey"] = out / "survey.toml"
+    atomic_write_text(paths["survey"], survey_toml_text(c, tr.time[-1]))
+    step("done")
+    stats = {**stats, "runtime_s": round(_time.perf_counter() - t_run, 3)}
+    log.info("simulated %d pings over %.2f h in %.1f s → %s", n_ping, stats["duration_h"], stats["runtime_s"], out)
+    return SimResult(out, paths, river, stats, c, tr)
