@@ -18,7 +18,7 @@ import pandas as pd
 from . import motion, qc, timebase
 from .centreline import Centreline
 from .config import SurveyConfig, load_config
-from .errors import ConfigError, InputFormatError
+from .errors import ConfigError, InputFormatError, TideError
 from .geodesy import Projector, resolve_crs
 from .io.nmea import read_nmea
 from .io.ppk import read_pos
@@ -86,7 +86,8 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
     """Pings from the sounder log: one per depth sentence of the chosen type, at measurement time (UTC)."""
     s = cfg["sounder"]
     nm = read_nmea(s["log"], date=cfg["survey"]["date"])
-    available = [k for k in ("DPT", "DBT", "DBS") if k in nm.depths and len(nm.depths[k].depth_m)]
+    per_type = {k: len(nm.depths[k]) for k in ("DPT", "DBT", "DBS") if k in nm.depths}
+    available = [k for k, n in per_type.items() if n]
     if not available:
         raise InputFormatError(f"{s['log']}: no DPT, DBT or DBS depth sentences (found: "
                                f"{', '.join(sorted(nm.counts)) or 'nothing'}); is sounder.log the echo-sounder log?")
@@ -94,12 +95,11 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
     if kind not in available:
         raise ConfigError(f"{cfg.path}: sounder.sentence = {kind!r} but {s['log']} has only {', '.join(available)}")
     d = nm.depths[kind]
-    t = timebase.apply_latency(d.time, s["latency_s"])
     pings = pd.DataFrame({
-        "ping": np.arange(len(d.depth_m)),
-        "time": t,
-        "line": np.asarray(d.line),
-        "time_source": np.asarray(d.time_source),
+        "ping": np.arange(len(d)),
+        "time": timebase.apply_latency(d.time, s["latency_s"]),
+        "line": d.line,
+        "time_source": d.time_source,
         "depth_raw_m": np.asarray(d.depth_m, float),
     })
     accounting = {
@@ -108,9 +108,12 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
         "sentences": {k: int(v) for k, v in sorted(nm.counts.items())},
         "checksum_failures": int(sum(nm.checksum_failures.values())),
         "unparseable": int(nm.unparseable_count),
+        "comments_and_blank": int(nm.comments + nm.blank),
+        "lines_reconcile": bool(nm.reconcile()),
         "ping_sentence": kind,
         "pings": int(len(pings)),
-        "other_depth_sentences_not_used": {k: int(len(nm.depths[k].depth_m)) for k in available if k != kind},
+        "other_depth_sentences_not_used": {k: n for k, n in per_type.items() if n and k != kind},
+        "logger_lines": int(nm.logger_lines),
         "anomalies": nm.anomalies[:50],
     }
     return pings, accounting
@@ -130,7 +133,7 @@ def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
         }
         accounting[name] = {"file": str(g[key]), "epochs": int(len(sol.time)), "time_system": sol.time_system,
                             "q_counts": {int(k): int(v) for k, v in zip(*np.unique(sol.q, return_counts=True))},
-                            "bad_lines": int(sol.bad_line_count)}
+                            "malformed_lines": int(sol.malformed_count), "lines_reconcile": bool(sol.reconcile())}
     if not antennas:
         nm = read_nmea(g["nmea"], date=cfg["survey"]["date"])
         f = nm.fixes
@@ -179,8 +182,8 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     v, max_gap = cfg["vessel"], cfg["gnss"]["max_gap_s"]
     t_src, t_q = epochs.time.to_numpy(), pings.time.to_numpy()
     lin, ok = timebase.interp_at(t_src, epochs[["x", "y", "height", "roll_deg", "heave_m", "speed_ms"]].to_numpy(),
-                                 t_q, max_gap)
-    heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap)
+                                 t_q, max_gap, method="cubic")
+    heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap, method="cubic")
     rp_x, rp_y, rp_h, roll, heave, speed = lin.T
     lever = motion.vessel_to_enu(v["transducer"], np.nan_to_num(heading), v["pitch_deg"], np.nan_to_num(roll))
     out = pings.copy()
@@ -193,31 +196,71 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     return out
 
 
-def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame) -> tuple[Centreline, str]:
-    """The configured centreline, or one fitted from the track."""
+def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame, gauges: list[Gauge],
+                    projector: Projector) -> tuple[Centreline, str]:
+    """The configured centreline, or one fitted from the track and turned mouth-first by the tide."""
     c = cfg["centreline"]
     if c["file"] is not None:
         return Centreline.read(c["file"], crs, layer=c["layer"], reverse=c["reverse"]), str(c["file"])
     line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"])
-    return (line.reversed() if c["reverse"] else line), "fitted from the track"
+    if c["reverse"]:
+        return line.reversed(), "fitted from the track (reversed by centreline.reverse)"
+    line, flipped = orient_by_tide(line, gauges, projector)
+    return line, "fitted from the track" + (" (turned mouth-first by the tide lag)" if flipped else "")
 
 
-def load_tide(cfg: SurveyConfig, centreline: Centreline, projector: Projector):
-    """Gauges located on the centreline and the along-river tide model (None for a constant level)."""
-    t = cfg["tide"]
-    if t["tables"] is None:
-        return [], None
-    gauges = read_tide_tables(t["tables"])
+def read_gauges(cfg: SurveyConfig) -> list[Gauge]:
+    """Tide gauges of the configured tables ([] for a constant level)."""
+    return read_tide_tables(cfg["tide"]["tables"]) if cfg["tide"]["tables"] is not None else []
+
+
+def orient_by_tide(centreline: Centreline, gauges: list[Gauge], projector: Projector) -> tuple[Centreline, bool]:
+    """Reverse a fitted centreline if the tide reaches its far end first (chainage 0 must be the mouth).
+
+    The tide travels upstream: high water comes later at the upstream gauge. Compares the two gauges
+    farthest apart along the line by the median lag of their high waters.
+    """
+    if len(gauges) < 2:
+        log.warning("fitted centreline: fewer than 2 gauges, so its direction (mouth first) is taken from the track")
+        return centreline, False
+    gx, gy = projector.forward([g.longitude_deg for g in gauges], [g.latitude_deg for g in gauges])
+    s, _, _ = centreline.locate(gx, gy, extend=True)
+    a, b = gauges[int(np.nanargmin(s))], gauges[int(np.nanargmax(s))]
+    hw_a, hw_b = a.times[a.kinds == "HW"], b.times[b.kinds == "HW"]
+    if not (len(hw_a) and len(hw_b)):
+        return centreline, False
+    lag = (hw_b[:, None] - hw_a[None, :]) / np.timedelta64(1, "h")
+    nearest = lag[np.arange(lag.shape[0]), np.argmin(np.abs(lag), axis=1)]
+    if np.median(nearest) < 0:
+        log.info("fitted centreline reversed: high water reaches %s before %s, so %s is downstream", b.name, a.name, b.name)
+        return centreline.reversed(), True
+    return centreline, False
+
+
+def place_gauges(gauges: list[Gauge], centreline: Centreline, projector: Projector, *,
+                 max_beyond_m: float = 2000.0, max_offset_m: float = 2000.0) -> tuple[list[Gauge], list[dict]]:
+    """Chainage of each gauge (from gauges.csv, else its position projected onto the centreline).
+
+    A gauge up to ``max_beyond_m`` past an end gets the chainage of the line extended straight; one farther
+    away cannot be placed and is left out (returned with the reason, and warned about).
+    """
+    placed, left_out = [], []
     for g in gauges:
         if not np.isfinite(g.chainage_m):
             gx, gy = projector.forward([g.longitude_deg], [g.latitude_deg])
-            s, n, beyond = centreline.locate(gx, gy)
-            g.chainage_m = float(s[0])
-            g.extra["offset_m"] = float(n[0])
-            if beyond[0]:
-                log.warning("gauge %s lies beyond the ends of the centreline (offset %.0f m)", g.name, n[0])
-    gauges.sort(key=lambda g: g.chainage_m)
-    return gauges, RiverTide(gauges, [g.chainage_m for g in gauges], beyond=t["beyond_gauges"])
+            s, n, _ = centreline.locate(gx, gy, extend=True)
+            past = max(-s[0], s[0] - centreline.length, 0.0)
+            if past > max_beyond_m or abs(n[0]) > max_offset_m:
+                reason = (f"{past / 1000:.1f} km beyond the end of the centreline" if past > max_beyond_m
+                          else f"{abs(n[0]):.0f} m from the centreline")
+                log.warning("gauge %s (%s) not used: %s; give chainage_m in gauges.csv or a longer centreline",
+                            g.name, g.source, reason)
+                left_out.append({"name": g.name, "reason": reason})
+                continue
+            g.chainage_m, g.extra["offset_m"] = float(s[0]), float(n[0])
+        placed.append(g)
+    placed.sort(key=lambda g: g.chainage_m)
+    return placed, left_out
 
 
 def apply_qc(cfg: SurveyConfig, sound: pd.DataFrame, chainage_beyond: np.ndarray) -> np.ndarray:
@@ -265,7 +308,8 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     sound = position_pings(cfg, pings, epochs)
 
     stage("centreline")
-    centreline, cl_source = load_centreline(cfg, crs, epochs)
+    all_gauges = read_gauges(cfg)
+    centreline, cl_source = load_centreline(cfg, crs, epochs, all_gauges, projector)
     s, n, beyond = centreline.locate(sound.x.to_numpy(), sound.y.to_numpy(), max_offset=cfg["qc"]["max_offset_m"])
     sound["chainage_m"], sound["offset_m"] = s, n
     es, _, _ = centreline.locate(epochs.x.to_numpy(), epochs.y.to_numpy())
@@ -283,7 +327,11 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     sound["pass_name"] = [f"{p} {directions.get(p, '')}".strip() if p else "" for p in sound["pass"]]
 
     stage("tide")
-    gauges, tide = load_tide(cfg, centreline, projector)
+    gauges, gauges_left_out = place_gauges(all_gauges, centreline, projector, max_offset_m=cfg["qc"]["max_offset_m"])
+    if all_gauges and not gauges:
+        raise TideError(f"{cfg['tide']['tables']}: no gauge lies on or near the centreline "
+                        f"({'; '.join(g['name'] + ': ' + g['reason'] for g in gauges_left_out)})")
+    tide = RiverTide(gauges, [g.chainage_m for g in gauges], beyond=cfg["tide"]["beyond_gauges"]) if gauges else None
     if tide is None:
         level = np.full(len(sound), cfg["tide"]["constant_level_m"] or 0.0)
     else:
@@ -299,8 +347,8 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     for key, val in red.items():
         sound[key] = val
     sound["depth_cd_m"] = np.where(flags & (Flag.NO_DEPTH | Flag.NO_POSITION), np.nan, sound.depth_cd_m)
-    sound["flags"] = flags
-    sound["flag_names"] = qc.flag_names(flags)
+    sound["qc_flags"] = flags
+    sound["qc_flag_names"] = qc.flag_names(flags)
     good = (flags & qc.REJECTING) == 0
     bin_m = cfg["qc"]["profile_bin_m"]
     profile = bin_by_chainage(s[good], red["depth_cd_m"][good], sound.pass_name.to_numpy()[good], bin_m, name="depth_cd_m")
@@ -311,6 +359,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     stage("truth")
     summary = _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges,
                        directions, cd_profile, crs)
+    summary["gauges_left_out"] = gauges_left_out
     if cfg["truth"]["dir"] is not None:
         from .truth import compare_with_truth
 

@@ -24,7 +24,7 @@ PRODUCTS = {"gpkg": "survey.gpkg", "profile_csv": "profile.csv", "profile_png": 
 sounding_columns = [
     "ping", "time", "pass", "pass_name", "chainage_m", "offset_m", "depth_raw_m", "depth_surface_m", "tide_m",
     "depth_cd_m", "bed_elevation_m", "cd_height_m", "water_surface_m", "transducer_height_m", "heading_deg",
-    "roll_deg", "speed_ms", "squat_m", "heave_m", "flags", "flag_names", "line",
+    "roll_deg", "speed_ms", "squat_m", "heave_m", "qc_flags", "qc_flag_names", "line",
 ]
 
 
@@ -50,7 +50,7 @@ def _layers(result) -> dict[str, pd.DataFrame]:
     frame = pd.DataFrame(cols)
     soundings = gpd.GeoDataFrame(frame[positioned].reset_index(drop=True),
                                  geometry=shapely.points(s.x.to_numpy()[positioned], s.y.to_numpy()[positioned]), crs=crs)
-    rejected = frame.loc[~positioned, ["ping", "time", "line", "depth_raw_m", "flags", "flag_names"]].reset_index(drop=True)
+    rejected = frame.loc[~positioned, ["ping", "time", "line", "depth_raw_m", "qc_flags", "qc_flag_names"]].reset_index(drop=True)
     rejected["reason"] = "no GNSS position within gnss.max_gap_s of the ping"
 
     e = result.epochs

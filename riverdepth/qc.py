@@ -86,16 +86,17 @@ def stops(speed_ms, stop_speed: float) -> np.ndarray:
     return np.asarray(speed_ms, float) < stop_speed
 
 
-def split_passes(t_s, chainage, moving, *, min_duration_s: float = 120.0, smooth_s: float = 60.0):
+def split_passes(t_s, chainage, moving, *, min_duration_s: float = 300.0, min_length_m: float = 500.0,
+                 smooth_s: float = 60.0):
     """Pass number per sample (1, 2, …) and each pass's direction ('downstream'/'upstream').
 
     The direction is the sign of the chainage rate, smoothed over ``smooth_s``; a pass is a run of one
-    direction among moving samples, stops inside it included; runs shorter than ``min_duration_s`` (turns,
-    manoeuvres) join the pass before them. Samples with no chainage get pass 0.
+    direction among moving samples, stops inside it included. Runs shorter than ``min_duration_s`` or
+    ``min_length_m`` of chainage (turns, manoeuvres, drifting) join the pass before them (the first such run
+    joins the pass after it). Samples with no chainage get pass 0.
     """
     t_s, chainage = np.asarray(t_s, float), np.asarray(chainage, float)
-    n = t_s.size
-    passes = np.zeros(n, np.int64)
+    passes = np.zeros(t_s.size, np.int64)
     ok = np.isfinite(chainage) & np.isfinite(t_s)
     if ok.sum() < 2:
         return passes, {}
@@ -112,18 +113,22 @@ def split_passes(t_s, chainage, moving, *, min_duration_s: float = 120.0, smooth
     filled = direction[idx]
     if (filled == 0).all():
         filled[:] = 1
-    first = np.flatnonzero(filled != 0)[0]
-    filled[:first] = filled[first]
-    # runs of one direction; short runs merge into the previous run
+    filled[: np.flatnonzero(filled != 0)[0]] = filled[filled != 0][0]
+    # runs of one direction; keep the substantial ones, merge the rest into a neighbour
     change = np.flatnonzero(np.diff(filled) != 0) + 1
     starts, ends = np.r_[0, change], np.r_[change, filled.size]
-    run_dir = filled[starts]
-    keep = [0]
-    for k in range(1, starts.size):
-        if tt[ends[k] - 1] - tt[starts[k]] < min_duration_s or run_dir[k] == run_dir[keep[-1]]:
-            continue
-        keep.append(k)
-    run_of = np.searchsorted(starts[keep], np.arange(filled.size), "right")
-    passes[ok] = run_of
-    directions = {i + 1: ("upstream" if run_dir[k] > 0 else "downstream") for i, k in enumerate(keep)}
+    duration = tt[ends - 1] - tt[starts]
+    extent = np.array([np.ptp(ss[a:b]) for a, b in zip(starts, ends)])
+    substantial = (duration >= min_duration_s) & (extent >= min_length_m)
+    if not substantial.any():
+        substantial[np.argmax(extent)] = True
+    owner = np.where(substantial, np.arange(starts.size), -1)
+    np.maximum.accumulate(owner, out=owner)              # short runs → the substantial run before them
+    owner[owner < 0] = np.flatnonzero(substantial)[0]    # … or, at the start, the one after
+    run_dir = filled[starts][owner]
+    # consecutive substantial runs of the same direction (split only by a short run) are one pass
+    new_pass = np.r_[True, run_dir[1:] != run_dir[:-1]]
+    pass_of_run = np.cumsum(new_pass)
+    passes[ok] = np.repeat(pass_of_run, ends - starts)
+    directions = {int(p): ("upstream" if d > 0 else "downstream") for p, d in zip(pass_of_run[new_pass], run_dir[new_pass])}
     return passes, directions

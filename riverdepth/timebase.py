@@ -35,10 +35,12 @@ def sort_unique(t) -> tuple[np.ndarray, int]:
     return order[keep], int(t.size - keep.sum())
 
 
-def interp_at(t_src, values, t_query, max_gap_s: float):
-    """Linear interpolation of ``values`` (N,) or (N, k) at ``t_query``.
+def interp_at(t_src, values, t_query, max_gap_s: float, *, method: str = "linear"):
+    """Interpolate ``values`` (N,) or (N, k) sampled at ``t_src`` to ``t_query``.
 
-    ``t_src`` must be sorted and unique (see :func:`sort_unique`). Returns ``(out, ok)``; ``ok`` is False
+    ``t_src`` must be sorted and unique (see :func:`sort_unique`). ``method`` is ``"linear"`` or
+    ``"cubic"``: a cubic spline through each run of samples without a gap, which follows motion sampled at
+    1 Hz (a 4-s heave, a roll) far better than straight lines. Returns ``(out, ok)``; ``ok`` is False
     outside the source span, where the bracketing source samples are more than ``max_gap_s`` apart, or where
     a bracketing value is NaN.
     """
@@ -56,12 +58,33 @@ def interp_at(t_src, values, t_query, max_gap_s: float):
     f = np.where(inside, (tq - t0) / np.where(t1 > t0, t1 - t0, 1.0), 0.0)[:, None]
     out = v[j - 1] * (1 - f) + v[j] * f
     ok = inside & np.all(np.isfinite(out), axis=1)
+    if method == "cubic":
+        out = _cubic_runs(ts, v, tq, j, ok, max_gap_s, out)
+    elif method != "linear":
+        raise ValueError(f"method must be 'linear' or 'cubic', got {method!r}")
     out[~ok] = np.nan
     return (out[:, 0] if squeeze else out), ok
 
 
-def interp_angle_deg(t_src, deg, t_query, max_gap_s: float):
+def _cubic_runs(ts, v, tq, j, ok, max_gap_s, out):
+    """Replace ``out`` where ``ok`` by cubic splines fitted per run of finite samples without gaps."""
+    from scipy.interpolate import CubicSpline
+
+    finite = np.all(np.isfinite(v), axis=1)
+    breaks = np.flatnonzero((np.diff(ts) > max_gap_s) | ~finite[1:] | ~finite[:-1]) + 1
+    starts, ends = np.r_[0, breaks], np.r_[breaks, ts.size]
+    run_of_query = np.searchsorted(starts, j - 1, "right") - 1
+    for r, (a, b) in enumerate(zip(starts, ends)):
+        if b - a < 4 or not finite[a]:
+            continue  # too short for a cubic: keep the linear values
+        sel = ok & (run_of_query == r)
+        if sel.any():
+            out[sel] = CubicSpline(ts[a:b], v[a:b], axis=0)(tq[sel])
+    return out
+
+
+def interp_angle_deg(t_src, deg, t_query, max_gap_s: float, *, method: str = "linear"):
     """Interpolate an angle in degrees on the circle (359° → 1° passes through 0°); result in [0, 360)."""
     rad = np.radians(np.asarray(deg, float))
-    cs, ok = interp_at(t_src, np.column_stack([np.cos(rad), np.sin(rad)]), t_query, max_gap_s)
+    cs, ok = interp_at(t_src, np.column_stack([np.cos(rad), np.sin(rad)]), t_query, max_gap_s, method=method)
     return np.degrees(np.arctan2(cs[:, 1], cs[:, 0])) % 360.0, ok

@@ -12,7 +12,7 @@ from . import qc
 from .errors import InputFormatError
 from .qc import Flag
 
-__all__ = ["compare_with_truth", "read_truth"]
+__all__ = ["compare_with_truth", "cross_section_agreement", "read_truth"]
 
 
 def read_truth(truth_dir) -> tuple[pd.DataFrame, dict]:
@@ -52,13 +52,16 @@ def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, 
                                         sound.y.to_numpy()[use] - tr.y_m.to_numpy()[use])),
         "chainage": _stats(sound.chainage_m.to_numpy()[use] - tr.chainage_m.to_numpy()[use]),
     }
-    noise = {k: meta[k] for k in ("gnss_vertical_std_m", "sounder_std_m") if k in meta}
-    if len(noise) == 2:
+    gnss_v = meta.get("gnss", {}).get("sigma_v_m")
+    sounder = meta.get("sounder", {}).get("noise_sigma_m")
+    if gnss_v is not None and sounder is not None:
+        noise = {"gnss_vertical_std_m": gnss_v, "sounder_std_m": sounder}
         combined = float(np.hypot(noise["gnss_vertical_std_m"], noise["sounder_std_m"]))
         out["injected_vertical_noise_m"] = {**noise, "combined_m": round(combined, 4)}
         if out["bed_elevation"].get("n"):
             out["bed_elevation"]["ratio_to_injected"] = round(out["bed_elevation"]["rms_m"] / combined, 3)
-    out["cross_section_chainage"] = _cross_section_agreement(sound, tr, use, directions)
+    on_line = (np.asarray(flags) & (Flag.STOPPED | Flag.BEYOND_CENTRELINE)) == 0
+    out["cross_section_chainage"] = cross_section_agreement(sound, tr, use & on_line, directions)
     # QC against truth: how many bad pings were caught, how many good ones flagged
     bad = ~good_truth
     depth_flags = (np.asarray(flags) & (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO)) != 0
@@ -73,15 +76,17 @@ def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, 
     return out
 
 
-def _cross_section_agreement(sound, tr, use, directions) -> dict:
-    """Chainage difference between passes for soundings on the same true cross-section (same true chainage)."""
+def cross_section_agreement(sound, tr, use, directions) -> dict:
+    """Chainage difference between passes for soundings on the same true cross-section (same true chainage).
+
+    The upstream pass's computed chainage is interpolated at each downstream sounding's true chainage.
+    """
     down = [p for p, d in directions.items() if d == "downstream"]
     up = [p for p, d in directions.items() if d == "upstream"]
     if not down or not up:
         return {}
     pa = sound["pass"].to_numpy()
-    a = use & (pa == down[0]) & ((sound.flags.to_numpy() & Flag.STOPPED) == 0)
-    b = use & (pa == up[0]) & ((sound.flags.to_numpy() & Flag.STOPPED) == 0)
+    a, b = use & (pa == down[0]), use & (pa == up[0])
     ta, tb = tr.chainage_m.to_numpy()[a], tr.chainage_m.to_numpy()[b]
     ca, cb = sound.chainage_m.to_numpy()[a], sound.chainage_m.to_numpy()[b]
     order = np.argsort(tb)

@@ -146,13 +146,17 @@ def test_max_offset_flags_far_points():
 
 @st.composite
 def smooth_lines(draw):
-    """A random smooth line (heading a sum of two sinusoids, |swing| < 90°) and points near it."""
-    a1 = draw(st.floats(0.0, 0.7))
-    a2 = draw(st.floats(0.0, 0.7))
-    w1 = draw(st.floats(500.0, 4000.0))
-    w2 = draw(st.floats(300.0, 2000.0))
+    """A random smooth line (heading a sum of two sinusoids) and points near it.
+
+    Curvature stays below 1/225 m, so points within ~100 m (3σ of 30 m) lie inside the line's tubular
+    neighbourhood, where (L, n) is unique and the round trip must hold.
+    """
+    a1 = draw(st.floats(0.0, 0.35))
+    a2 = draw(st.floats(0.0, 0.35))
+    w1 = draw(st.floats(1000.0, 4000.0))
+    w2 = draw(st.floats(1000.0, 2000.0))
     base = draw(st.floats(0.0, 2 * np.pi))
-    nv = draw(st.integers(2, 150))
+    nv = draw(st.integers(25, 150))
     s = np.linspace(0.0, 5000.0, nv)
     head = base + a1 * np.sin(2 * np.pi * s / w1) + a2 * np.sin(2 * np.pi * s / w2 + 1.0)
     ds = np.diff(s)
@@ -170,7 +174,7 @@ def test_locate_point_at_locate_is_stable(case):
     line = Centreline(x, y, CRS)
     rng = np.random.default_rng(seed)
     k = rng.integers(0, x.size, 300)
-    px, py = x[k] + rng.normal(0, 60, 300), y[k] + rng.normal(0, 60, 300)
+    px, py = x[k] + rng.normal(0, 30, 300), y[k] + rng.normal(0, 30, 300)
     chain, off, _ = line.locate(px, py)
     assert np.all((chain >= 0) & (chain <= line.length))
     bx, by = line.point_at(chain, off)

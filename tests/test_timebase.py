@@ -44,3 +44,17 @@ def test_sort_unique_sets_duplicates_and_nat_aside():
     t = np.array(["2026-01-01T00:00:02", "2026-01-01T00:00:01", "NaT", "2026-01-01T00:00:01"], "datetime64[ns]")
     order, dropped = timebase.sort_unique(t)
     assert order.tolist() == [1, 0] and dropped == 2
+
+
+def test_cubic_follows_a_wave_sampled_at_1hz_and_respects_gaps():
+    """A 4-s wave sampled at 1 Hz: cubic error ≪ linear error; gaps are still not bridged."""
+    sec = np.r_[np.arange(0, 100.0), np.arange(110, 200.0)]
+    wave = 0.15 * np.sin(2 * np.pi * sec / 4.0)
+    q = np.arange(5, 95, 0.2)
+    truth = 0.15 * np.sin(2 * np.pi * q / 4.0)
+    lin, _ = timebase.interp_at(_t(sec), wave, _t(q), max_gap_s=3)
+    cub, ok = timebase.interp_at(_t(sec), wave, _t(q), max_gap_s=3, method="cubic")
+    assert ok.all()
+    assert np.sqrt(np.mean((cub - truth) ** 2)) < 0.25 * np.sqrt(np.mean((lin - truth) ** 2))
+    _, ok_gap = timebase.interp_at(_t(sec), wave, _t([105.0]), max_gap_s=3, method="cubic")
+    assert not ok_gap[0]

@@ -1,0 +1,130 @@
+"""End-to-end tests of riverdepth.pipeline on a short simulated day, scored against the simulator's truth."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pyogrio
+import pytest
+
+from riverdepth.errors import OutputExistsError
+from riverdepth.pipeline import process
+from riverdepth.qc import REJECTING, Flag
+from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.truth import cross_section_agreement
+
+# ~1.2 h in the rough reach near the mouth (second echoes, waves), with a stop and a base outage
+SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
+                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+
+
+@pytest.fixture(scope="module")
+def day(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("day")
+    simulate_day(folder, SHORT)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def result(day):
+    return process(day / "survey.toml", day / "out")
+
+
+def test_every_ping_is_accounted_for(result, day):
+    """Soundings + rejected = pings = DPT sentences = truth rows; the outage pings are the rejected ones."""
+    s = result.summary
+    truth_rows = sum(1 for _ in open(day / "truth" / "pings.csv")) - 1
+    assert s["pings"]["total"] == truth_rows == s["inputs"]["sounder"]["sentences"]["DPT"]
+    assert s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"] == truth_rows
+    assert s["inputs"]["sounder"]["lines_reconcile"]
+    # a 2-minute base outage at 5 Hz: about 600 pings cannot be positioned (max_gap_s = 3)
+    assert 590 <= s["pings"]["rejected_layer"] <= 615
+    assert s["pings"]["per_flag"]["NO_POSITION"] == s["pings"]["rejected_layer"]
+
+
+def test_bed_elevation_within_injected_noise(result):
+    """Bed elevation RMS error ≤ 1.2 × the injected vertical noise (GNSS height ⊕ sounder)."""
+    t = result.summary["truth"]
+    combined = t["injected_vertical_noise_m"]["combined_m"]
+    assert combined == pytest.approx(np.hypot(0.02, 0.03), abs=1e-3)
+    assert t["bed_elevation"]["rms_m"] <= 1.2 * combined
+    assert abs(t["bed_elevation"]["mean_m"]) < 0.01
+
+
+def test_depth_below_cd_and_tide(result):
+    """Depth below CD within 0.15 m RMS; its error is mostly the tide model's."""
+    t = result.summary["truth"]
+    assert t["depth_cd"]["rms_m"] <= 0.15
+    assert t["tide_at_boat"]["rms_m"] <= 0.15
+    assert t["water_surface"]["rms_m"] <= 0.05
+
+
+def test_passes_and_cross_section_chainage(result):
+    """A downstream then an upstream pass; same true cross-section → chainage within 5 m."""
+    assert list(result.summary["passes"]) == ["1 downstream", "2 upstream"]
+    xs = result.summary["truth"]["cross_section_chainage"]
+    assert xs["n"] > 1000 and xs["max_abs_m"] <= 5.0
+
+
+def test_qc_catches_injected_bad_pings(result):
+    """Dropouts and second echoes are flagged (≥ 95 %) while ≤ 2 % of good pings are."""
+    q = result.summary["truth"]["qc"]
+    assert q["by_status"]["second_echo"]["n"] > 50
+    assert q["bad_caught"] >= 0.95 * q["bad_pings"]
+    assert q["good_flagged"] <= 0.02 * q["good_pings"]
+
+
+def test_geopackage_layers_open_with_crs(result, day):
+    """Every layer of survey.gpkg opens with pyogrio, spatial layers in the survey CRS."""
+    gpkg = day / "out" / "survey.gpkg"
+    layers = dict(pyogrio.list_layers(gpkg))
+    assert set(layers) == {"soundings", "track", "centreline", "stations", "gauges", "rejected"}
+    for name, geom in layers.items():
+        info = pyogrio.read_info(gpkg, layer=name)
+        if geom is not None:
+            assert info["crs"] == "EPSG:32750", name
+    snd = pyogrio.read_dataframe(gpkg, layer="soundings")
+    assert len(snd) == result.summary["pings"]["soundings_layer"]
+    assert {"chainage_m", "offset_m", "depth_cd_m", "bed_elevation_m", "cd_height_m", "qc_flags"} <= set(snd.columns)
+    assert str(snd.time.dt.tz) == "UTC"
+    assert len(pyogrio.read_dataframe(gpkg, layer="track")) == 2
+    rej = pyogrio.read_dataframe(gpkg, layer="rejected")
+    assert len(rej) == result.summary["pings"]["rejected_layer"]
+    assert (rej.qc_flags.to_numpy() & Flag.NO_POSITION).all()
+
+
+def test_outputs_refuse_overwrite_and_are_reproducible(result, day):
+    """A second run needs overwrite=True and gives the same profile and summary counts."""
+    with pytest.raises(OutputExistsError, match="--overwrite"):
+        process(day / "survey.toml", day / "out")
+    before = (day / "out" / "profile.csv").read_bytes()
+    again = process(day / "survey.toml", day / "out", overwrite=True)
+    assert (day / "out" / "profile.csv").read_bytes() == before
+    assert again.summary["pings"] == result.summary["pings"]
+    assert not list((day / "out").glob(".*tmp-*"))
+    summary = json.loads((day / "out" / "summary.json").read_text())
+    assert summary["pings"]["total"] == result.summary["pings"]["total"]
+
+
+def test_fitted_centreline_when_none_is_given(day, tmp_path):
+    """Without a centreline file one is fitted from the track, and the passes still agree by cross-section."""
+    text = (day / "survey.toml").read_text().replace('file = "centreline.csv"', "")
+    toml = day / "survey_fit.toml"
+    toml.write_text(text)
+    res = process(toml)
+    assert res.centreline_source.startswith("fitted from the track")
+    tr = np.loadtxt(day / "truth" / "pings.csv", delimiter=",", skiprows=1, usecols=4)
+    ok = np.isfinite(res.soundings.chainage_m.to_numpy())
+    assert np.corrcoef(res.soundings.chainage_m.to_numpy()[ok], tr[ok])[0, 1] > 0.999  # mouth first
+    # away from the line's ends (the fit stops short of the U-turn and of the track's ends)
+    truth = pd.read_csv(day / "truth" / "pings.csv")
+    flags = res.soundings.qc_flags.to_numpy()
+    inner = (((flags & (REJECTING | Flag.STOPPED | Flag.BEYOND_CENTRELINE)) == 0)
+             & truth.chainage_m.between(2000, 7000).to_numpy() & (truth.status == "good").to_numpy())
+    xs = cross_section_agreement(res.soundings, truth, inner, {1: "downstream", 2: "upstream"})
+    assert xs["n"] > 5000 and xs["p99_abs_m"] <= 8.0 and xs["max_abs_m"] <= 15.0, xs
+    assert {g["name"] for g in res.summary["gauges_left_out"]} == {"Batu", "Tenggara", "Hulu"}
+    assert [g.name for g in res.gauges] == ["Kuala"]
+    assert res.summary["pings"]["per_flag"]["TIDE_HELD"] > 0.9 * res.summary["pings"]["soundings_layer"]
