@@ -381,7 +381,8 @@ def _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_so
              cd_profile, crs) -> dict:
     t = sound.time.to_numpy()
     per_flag = {f.name: int(((flags & f) != 0).sum()) for f in Flag}
-    rejected = int(((flags & Flag.NO_POSITION) != 0).sum())
+    positioned = sound.positioned.to_numpy()
+    in_layer, rejected = int(positioned.sum()), int((~positioned).sum())
     usable = int(((flags & qc.REJECTING) == 0).sum())
     passes = {}
     for p, name in directions.items():
@@ -405,12 +406,14 @@ def _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_so
         "inputs": {"sounder": sounder_acc, "gnss": gnss_acc},
         "pings": {
             "total": int(len(sound)),
-            "soundings_layer": int(len(sound) - rejected),
+            "soundings_layer": in_layer,
             "rejected_layer": rejected,
             "usable": usable,
             "flagged": int((flags != 0).sum()),
             "per_flag": per_flag,
-            "reconciles": bool(len(sound) == sounder_acc["pings"] and len(sound) - rejected + rejected == len(sound)),
+            # every sounder line in one bucket, every ping in exactly one layer, every unpositioned ping flagged
+            "reconciles": bool(sounder_acc["lines_reconcile"] and len(sound) == sounder_acc["pings"]
+                               and in_layer + rejected == len(sound) and per_flag["NO_POSITION"] == rejected),
         },
         "passes": passes,
         "centreline": {"source": cl_source, "length_m": round(float(centreline.length), 1)},

@@ -38,7 +38,7 @@ def test_every_ping_is_accounted_for(result, day):
     truth_rows = sum(1 for _ in open(day / "truth" / "pings.csv")) - 1
     assert s["pings"]["total"] == truth_rows == s["inputs"]["sounder"]["sentences"]["DPT"]
     assert s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"] == truth_rows
-    assert s["inputs"]["sounder"]["lines_reconcile"]
+    assert s["inputs"]["sounder"]["lines_reconcile"] and s["pings"]["reconciles"]
     # a 2-minute base outage at 5 Hz: about 600 pings cannot be positioned (max_gap_s = 3)
     assert 590 <= s["pings"]["rejected_layer"] <= 615
     assert s["pings"]["per_flag"]["NO_POSITION"] == s["pings"]["rejected_layer"]

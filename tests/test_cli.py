@@ -1,0 +1,92 @@
+"""Tests of the riverdepth command line: demo, process, inspect; errors are one line with exit code 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from riverdepth.cli import main
+
+SHARED = Path(__file__).resolve().parents[2] / "shared" / "data"
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cli") / "demo-survey"
+    assert main(["demo", str(folder), "-q"]) == 0
+    return folder
+
+
+def test_demo_writes_inputs_and_products(demo):
+    """`riverdepth demo` writes raw logs, tide tables, survey.toml and all products, meeting the accuracy targets."""
+    for rel in ("survey.toml", "raw/sounder.log", "raw/gnss_port.pos", "raw/nav.nmea", "tide_tables/gauges.csv",
+                "out/survey.gpkg", "out/profile.csv", "out/profile.png", "out/summary.json"):
+        assert (demo / rel).is_file(), rel
+    s = json.loads((demo / "out" / "summary.json").read_text())
+    t = s["truth"]
+    assert t["bed_elevation"]["rms_m"] <= 1.2 * t["injected_vertical_noise_m"]["combined_m"]
+    assert t["depth_cd"]["rms_m"] <= 0.15
+    assert t["cross_section_chainage"]["max_abs_m"] <= 5.0
+    assert s["pings"]["total"] == s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"]
+    assert (demo / "out" / "profile.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_demo_refuses_to_overwrite(demo, capsys):
+    """A second demo into the same folder needs --overwrite; the message says so on one line."""
+    assert main(["demo", str(demo), "-q"]) == 2
+    err = capsys.readouterr().err
+    assert "--overwrite" in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_process_refuses_existing_outputs(demo, capsys):
+    """process into a folder with products exits 2 unless --overwrite."""
+    assert main(["process", str(demo / "survey.toml"), "-o", str(demo / "out"), "-q"]) == 2
+    assert "--overwrite" in capsys.readouterr().err
+
+
+def test_bad_config_is_one_line_not_a_traceback(tmp_path, capsys):
+    """A survey.toml with a typo gives one clear line naming file and key, exit code 2."""
+    bad = tmp_path / "survey.toml"
+    bad.write_text('[sounder]\nlog = "x.log"\nlatensy_s = 0.3\n[vessel]\ntransducer = [0, 0, 0.5]\n')
+    assert main(["process", str(bad), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("riverdepth: error:") and "sounder.latensy_s" in err and "Traceback" not in err
+
+
+def test_missing_log_for_inspect(tmp_path, capsys):
+    """inspect on a missing file is one error line."""
+    assert main(["inspect", str(tmp_path / "nope.log")]) == 2
+    assert "nope.log" in capsys.readouterr().err
+
+
+def test_inspect_json_on_the_demo_sounder_log(demo, capsys):
+    """inspect --json: sentences maps types to counts; the sounder log has one DPT and one DBT per ping."""
+    assert main(["inspect", str(demo / "raw" / "sounder.log"), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    truth_rows = sum(1 for _ in open(demo / "truth" / "pings.csv")) - 1
+    assert report["sentences"]["DPT"]["count"] == report["sentences"]["DBT"]["count"] == truth_rows
+    assert isinstance(report["anomalies"], list)
+
+
+@pytest.mark.parametrize("name, dpt, dbt", [("bundg_zeus_9.log", 149, 148), ("gofree-merrimac.log", 142, 142),
+                                            ("sounder.log", 0, 122)])
+def test_inspect_json_on_real_logs(name, dpt, dbt, capsys):
+    """The real logs in ../shared/data/nmea: depth sentence counts (grep -c 'DPT,' / 'DBT,') via the CLI."""
+    path = SHARED / "nmea" / name
+    if not path.exists():
+        pytest.skip("../shared/data is absent")
+    assert main(["inspect", str(path), "--json"]) == 0
+    sentences = json.loads(capsys.readouterr().out)["sentences"]
+    assert sentences.get("DPT", {}).get("count", 0) == dpt
+    assert sentences["DBT"]["count"] == dbt
+
+
+def test_help_teaches_the_commands(capsys):
+    """--help lists the subcommands and a typical day."""
+    with pytest.raises(SystemExit) as ex:
+        main(["--help"])
+    assert ex.value.code == 0
+    out = capsys.readouterr().out
+    assert all(word in out for word in ("demo", "process", "inspect", "typical day"))
