@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
+from .. import motion
 from ..errors import ConfigError
 from .config import SimConfig
 from .river import River, smoothstep
@@ -26,18 +27,12 @@ __all__ = ["Track", "simulate_track", "vessel_to_enu"]
 def vessel_to_enu(offset, heading, pitch, roll):
     """Rotate a vessel-frame offset (x fwd, y stbd, z down; m) into local east, north, up (m).
 
-    One rotation for every lever arm: R = Rz(ψ)·Ry(θ)·Rx(φ) maps vessel axes to north-east-down
-    (ψ heading clockwise from grid north, θ pitch bow up positive, φ roll starboard down positive),
-    then NED → ENU is (E, N, −D). Angles in radians; arrays broadcast.
+    Angles in radians, arrays broadcast; returns ``(east, north, up)``. The rotation itself is
+    :func:`riverdepth.motion.vessel_to_enu` — one implementation for the simulator and the processing.
     """
-    x, y, z = (float(v) for v in offset)
-    cf, sf = np.cos(roll), np.sin(roll)
-    ct, st = np.cos(pitch), np.sin(pitch)
-    cp, sp = np.cos(heading), np.sin(heading)
-    y1, z1 = y * cf - z * sf, y * sf + z * cf          # Rx(φ)
-    x2, z2 = x * ct + z1 * st, -x * st + z1 * ct       # Ry(θ)
-    north, east = x2 * cp - y1 * sp, x2 * sp + y1 * cp  # Rz(ψ)
-    return east, north, -z2
+    h, p, r = np.broadcast_arrays(np.degrees(heading), np.degrees(pitch), np.degrees(roll))
+    enu = motion.vessel_to_enu(offset, h.ravel(), p.ravel(), r.ravel()).reshape(h.shape + (3,))
+    return enu[..., 0], enu[..., 1], enu[..., 2]
 
 
 @dataclass
