@@ -30,7 +30,8 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
     },
     "centreline": {"file": (_PATH, None), "layer": (_STR, None), "reverse": ("boolean", False),
                    "fit_spacing_m": (_FLOAT, 50.0)},
-    "tide": {"tables": (_PATH, None), "beyond_gauges": (_STR, "hold"), "constant_level_m": (_FLOAT, None)},
+    "tide": {"tables": (_PATH, None), "beyond_gauges": (_STR, "hold"), "constant_level_m": (_FLOAT, None),
+             "mode": (_STR, "tables"), "separation_model": (_PATH, None)},
     "qc": {
         "min_depth_m": (_FLOAT, 0.3), "max_depth_m": (_FLOAT, 100.0), "stop_speed_ms": (_FLOAT, 0.5),
         "multiple_echo_window_s": (_FLOAT, 20.0), "multiple_echo_tolerance": (_FLOAT, 0.15),
@@ -39,7 +40,7 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
     "truth": {"dir": (_PATH, None)},
 }
 _REQUIRED_SECTIONS = ("sounder", "vessel")
-_CHOICES = {("tide", "beyond_gauges"): ("hold", "refuse"), ("sounder", "sentence"): ("auto", "DPT", "DBT", "DBS")}
+_CHOICES = {("tide", "beyond_gauges"): ("hold", "refuse"), ("tide", "mode"): ("tables", "gnss"), ("sounder", "sentence"): ("auto", "DPT", "DBT", "DBS")}
 
 
 @dataclass
@@ -148,6 +149,10 @@ def load_config(path) -> SurveyConfig:
         for key, value in keys.items():
             if SCHEMA[section][key][0] == _PATH and value is not None and not value.exists():
                 raise InputFileError(f"{path}: {section}.{key}: {value} does not exist")
+    t = sections["tide"]
+    if t["mode"] == "gnss" and t["separation_model"] is None:
+        raise ConfigError(f"{path}: tide.mode = 'gnss' needs tide.separation_model (a cd_separation.csv written by "
+                          "`riverdepth process` on an earlier day with tide tables)")
     q = sections["qc"]
     if not 0 <= q["min_depth_m"] < q["max_depth_m"]:
         raise ConfigError(f"{path}: qc.min_depth_m/max_depth_m = {q['min_depth_m']}/{q['max_depth_m']}: need 0 ≤ min < max")

@@ -26,6 +26,7 @@ from .io.tides import Gauge, read_tide_tables
 from .profile import bin_by_chainage, pass_agreement
 from .qc import Flag
 from .reduce import reduce_soundings, water_surface_height
+from .separation import SeparationModel, build_separation, read_separation
 from .tide import RiverTide, TideFlag
 
 __all__ = ["process", "SurveyResult", "position_epochs"]
@@ -48,6 +49,7 @@ class SurveyResult:
     profile: pd.DataFrame            # depth below CD per pass and chainage bin
     cd_profile: pd.DataFrame         # CD ellipsoidal height per pass and chainage bin
     summary: dict = field(default_factory=dict)
+    separation: SeparationModel | None = None  # CD height model from this day's GNSS surface and tide tables
 
 
 class _Stages:
@@ -263,6 +265,56 @@ def place_gauges(gauges: list[Gauge], centreline: Centreline, projector: Project
     return placed, left_out
 
 
+def tide_from_tables(tide: RiverTide, chainage, time):
+    """Tide above CD at each sounding from the gauges' tables: ``(level, uncertainty, flags)``."""
+    res = tide.level(chainage, time)
+    level = np.asarray(res.level_m, float)
+    sigma = np.asarray(getattr(res, "uncertainty_m", np.full(level.shape, np.nan)), float)
+    flags = np.zeros(level.shape, np.int64)
+    flags[(np.asarray(res.flags) & TideFlag.BEYOND_GAUGES).astype(bool) & np.isfinite(level)] |= Flag.TIDE_HELD
+    flags[~np.isfinite(level) & np.isfinite(chainage)] |= Flag.NO_TIDE
+    return level, sigma, flags
+
+
+def tide_from_gnss(model: SeparationModel, chainage, surface_height):
+    """Tide above CD measured by GNSS: water-surface height minus the CD height of a separation model.
+
+    Soundings outside the model's chainage range get no tide (``NO_TIDE``).
+    """
+    cd, sigma, inside = model.at(chainage)
+    level = np.asarray(surface_height, float) - cd
+    flags = np.zeros(level.shape, np.int64)
+    flags[~inside & np.isfinite(chainage)] |= Flag.NO_TIDE
+    return level, sigma, flags
+
+
+def compare_reductions(tables, gnss, chainage, usable, reach_m: float = 5000.0) -> dict:
+    """Depth below CD by GNSS + separation model minus by tide tables (= tide_tables − tide_gnss).
+
+    Reported overall and per reach, with the share of soundings where the difference lies within the
+    two methods' combined 1σ and 2σ.
+    """
+    diff = tables[0] - gnss[0]
+    sigma = np.hypot(tables[1], gnss[1])
+    ok = usable & np.isfinite(diff)
+    if not ok.any():
+        return {}
+    d, sg, sc = diff[ok], sigma[ok], np.asarray(chainage)[ok]
+    reach = np.floor(sc / reach_m).astype(int)
+    per_reach = [{"from_km": r * reach_m / 1000, "to_km": (r + 1) * reach_m / 1000, "mean_m": _round(d[reach == r].mean()),
+                  "std_m": _round(d[reach == r].std()), "combined_sigma_m": _round(np.nanmean(sg[reach == r]))}
+                 for r in np.unique(reach)]
+    return {"what": "depth_cd(gnss + separation model) − depth_cd(tide tables), m", "n": int(ok.sum()),
+            "mean_m": _round(d.mean()), "std_m": _round(d.std()), "rms_m": _round(np.sqrt(np.mean(d ** 2))),
+            "combined_sigma_mean_m": _round(np.nanmean(sg)),
+            "within_1_sigma": _round(np.mean(np.abs(d) <= sg)), "within_2_sigma": _round(np.mean(np.abs(d) <= 2 * sg)),
+            "per_reach": per_reach}
+
+
+def _round(x, nd: int = 4):
+    return None if x is None or not np.isfinite(x) else round(float(x), nd)
+
+
 def apply_qc(cfg: SurveyConfig, sound: pd.DataFrame, chainage_beyond: np.ndarray) -> np.ndarray:
     """Integer flags per ping from every filter (before tide)."""
     q, v = cfg["qc"], cfg["vessel"]
@@ -332,14 +384,19 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
         raise TideError(f"{cfg['tide']['tables']}: no gauge lies on or near the centreline "
                         f"({'; '.join(g['name'] + ': ' + g['reason'] for g in gauges_left_out)})")
     tide = RiverTide(gauges, [g.chainage_m for g in gauges], beyond=cfg["tide"]["beyond_gauges"]) if gauges else None
-    if tide is None:
+    times = sound.time.to_numpy()
+    from_tables = tide_from_tables(tide, s, times) if tide is not None else None
+    model = read_separation(cfg["tide"]["separation_model"]) if cfg["tide"]["separation_model"] else None
+    from_gnss = tide_from_gnss(model, s, sound.water_surface_m.to_numpy()) if model is not None else None
+    if cfg["tide"]["mode"] == "gnss":
+        level, tide_sigma, tide_flags = from_gnss
+    elif from_tables is not None:
+        level, tide_sigma, tide_flags = from_tables
+    else:  # lakes and impounded reaches
         level = np.full(len(sound), cfg["tide"]["constant_level_m"] or 0.0)
-    else:
-        res = tide.level(s, sound.time.to_numpy())
-        level = res.level_m
-        flags[(res.flags & TideFlag.BEYOND_GAUGES).astype(bool) & np.isfinite(level)] |= Flag.TIDE_HELD
-        flags[~np.isfinite(level) & np.isfinite(s)] |= Flag.NO_TIDE
-    sound["tide_m"] = level
+        tide_sigma, tide_flags = np.zeros(len(sound)), np.zeros(len(sound), np.int64)
+    flags |= tide_flags
+    sound["tide_m"], sound["tide_uncertainty_m"] = level, tide_sigma
 
     stage("reduce")
     red = reduce_soundings(sound.depth_raw_m.to_numpy(), sound.transducer_height_m.to_numpy(),
@@ -355,17 +412,33 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     cd_ok = good & ((flags & Flag.STOPPED) == 0)
     cd_profile = bin_by_chainage(s[cd_ok], red["cd_height_m"][cd_ok], sound.pass_name.to_numpy()[cd_ok],
                                  cfg["qc"]["cd_bin_m"], name="cd_height_m")
+    separation = None
+    if cfg["tide"]["mode"] == "tables" and from_tables is not None and cd_ok.sum() > 0:
+        separation = build_separation(
+            s[cd_ok], red["cd_height_m"][cd_ok], sound.pass_name.to_numpy()[cd_ok], bin_m=cfg["qc"]["cd_bin_m"],
+            tide_uncertainty=tide_sigma[cd_ok],
+            meta={"crs": crs.to_string(), "centreline": cl_source, "survey": cfg["survey"]["name"],
+                  "tide_tables": str(cfg["tide"]["tables"]), "time_span": f"{np.nanmin(times)} / {np.nanmax(times)}"})
 
     stage("truth")
     summary = _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges,
                        directions, cd_profile, crs)
     summary["gauges_left_out"] = gauges_left_out
+    summary["tide"] = {"mode": cfg["tide"]["mode"],
+                       "source": (str(cfg["tide"]["separation_model"]) if cfg["tide"]["mode"] == "gnss"
+                                  else str(cfg["tide"]["tables"]) if tide is not None
+                                  else f"constant {cfg['tide']['constant_level_m'] or 0.0} m"),
+                       "uncertainty_m": {"mean": _round(np.nanmean(tide_sigma[good])) if good.any() else None,
+                                         "max": _round(np.nanmax(tide_sigma[good])) if good.any() else None}}
+    if from_tables is not None and from_gnss is not None:
+        summary["reduction_comparison"] = compare_reductions(from_tables, from_gnss, s, good)
     if cfg["truth"]["dir"] is not None:
         from .truth import compare_with_truth
 
         summary["truth"] = compare_with_truth(cfg["truth"]["dir"], sound, flags, directions, centreline)
 
-    result = SurveyResult(cfg, crs, sound, epochs, centreline, cl_source, gauges, tide, profile, cd_profile, summary)
+    result = SurveyResult(cfg, crs, sound, epochs, centreline, cl_source, gauges, tide, profile, cd_profile, summary,
+                          separation)
     stage("products")
     summary["timings_s"] = stage.timings
     if outdir is not None:
@@ -373,6 +446,8 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
 
         summary["processing_time_s"] = round(_time.perf_counter() - t_start, 2)
         write_products(result, outdir, products=products)
+        if separation is not None and (products is None or "separation" in products):
+            separation.write(Path(outdir) / "cd_separation.csv")
     stage.close()
     return result
 

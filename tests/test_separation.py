@@ -1,0 +1,76 @@
+"""Tests for riverdepth.separation and the GNSS reduction mode: a CD model from one day reduces another."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from riverdepth.errors import ConfigError, InputFormatError
+from riverdepth.pipeline import process
+from riverdepth.separation import build_separation, read_separation
+from riverdepth.simulate import SimConfig, simulate_day
+
+SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
+             idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+
+
+def test_model_averages_passes_and_round_trips(tmp_path):
+    """Two passes with opposite ±5 cm tide errors average to the true CD height; the CSV round-trips."""
+    s = np.tile(np.arange(0, 5000, 5.0), 2)
+    true = 48.0 + 1e-5 * s
+    passes = np.repeat(["1 downstream", "2 upstream"], s.size // 2)
+    cd = true + np.where(passes == "1 downstream", 0.05, -0.05)
+    model = build_separation(s, cd, passes, bin_m=500.0, tide_uncertainty=np.full(s.size, 0.1))
+    h, u, inside = model.at([250.0, 2600.0, 6000.0])
+    np.testing.assert_allclose(h[:2], 48.0 + 1e-5 * np.array([250.0, 2600.0]), atol=1e-3)
+    assert inside.tolist() == [True, True, False] and np.isnan(h[2])
+    assert np.all(u[:2] > 0.05)  # pass spread (0.05) ⊕ tide σ / √2
+    model.write(tmp_path / "m.csv")
+    back = read_separation(tmp_path / "m.csv")
+    np.testing.assert_allclose(back.cd_height_m, model.cd_height_m, atol=1e-4)
+    assert back.meta["bin_m"] == "500.0"
+
+
+def test_bad_model_file(tmp_path):
+    """A CSV without the model's columns is a clear error."""
+    (tmp_path / "bad.csv").write_text("a,b\n1,2\n")
+    with pytest.raises(InputFormatError, match="cd_height_m"):
+        read_separation(tmp_path / "bad.csv")
+
+
+@pytest.fixture(scope="module")
+def two_days(tmp_path_factory):
+    """An earlier day (other tide phase) and the survey day, both processed with tide tables."""
+    root = tmp_path_factory.mktemp("sep")
+    simulate_day(root / "earlier", SimConfig(seed=7, start_utc="2026-03-12T16:10:00", **SHORT))
+    simulate_day(root / "today", SimConfig(**SHORT))
+    process(root / "earlier" / "survey.toml", root / "earlier" / "out")
+    return root
+
+
+def test_gnss_reduction_agrees_with_tables_within_uncertainty(two_days):
+    """Today reduced by GNSS + the earlier day's CD model: agrees with the tables within 2σ, and with truth."""
+    model = two_days / "earlier" / "out" / "cd_separation.csv"
+    assert model.exists()
+    toml = two_days / "today" / "survey.toml"
+    text = toml.read_text().replace('beyond_gauges = "hold"',
+                                    f'beyond_gauges = "hold"\nmode = "gnss"\nseparation_model = "{model}"')
+    gnss_toml = toml.with_name("survey_gnss.toml")
+    gnss_toml.write_text(text)
+    res = process(gnss_toml)
+    comp = res.summary["reduction_comparison"]
+    assert comp["n"] > 10000
+    assert comp["within_2_sigma"] >= 0.95
+    assert abs(comp["mean_m"]) <= 2 * comp["combined_sigma_mean_m"]
+    truth = res.summary["truth"]
+    assert truth["depth_cd"]["rms_m"] <= 0.15
+    assert res.summary["tide"]["mode"] == "gnss"
+
+
+def test_gnss_mode_needs_a_model(two_days):
+    """mode = 'gnss' without separation_model is refused with what to do."""
+    toml = two_days / "today" / "survey.toml"
+    bad = toml.with_name("survey_bad.toml")
+    bad.write_text(toml.read_text().replace('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'))
+    with pytest.raises(ConfigError, match="separation_model"):
+        process(bad)
