@@ -18,7 +18,7 @@ import pandas as pd
 from . import motion, qc, timebase
 from .centreline import Centreline
 from .config import SurveyConfig, load_config
-from .errors import ConfigError, InputFormatError, TideError
+from .errors import CentrelineError, ConfigError, InputFormatError, TideError
 from .geodesy import Projector, resolve_crs
 from .io.nmea import read_nmea
 from .io.ppk import read_pos
@@ -129,6 +129,10 @@ def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
         if g[key] is None:
             continue
         sol = read_pos(g[key])
+        if np.isfinite(sol.lat).sum() < 2:
+            first = f"; first bad line {sol.malformed[0][0]}: {sol.malformed[0][1]}" if sol.malformed else ""
+            raise InputFormatError(f"{g[key]}: gnss.{key} has no usable epochs ({len(sol)} epochs, "
+                                   f"{sol.malformed_count} malformed lines{first}); expected an RTKLIB llh .pos file")
         antennas[name] = {
             "time": timebase.apply_latency(sol.time, g["latency_s"]), "lat": sol.lat, "lon": sol.lon,
             "height": sol.height, "q": sol.q, "sdu": sol.sdu,
@@ -204,7 +208,12 @@ def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame, gauges: list[G
     c = cfg["centreline"]
     if c["file"] is not None:
         return Centreline.read(c["file"], crs, layer=c["layer"], reverse=c["reverse"]), str(c["file"])
-    line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"])
+    try:
+        line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"])
+    except CentrelineError as exc:
+        raise CentrelineError(f"{cfg.path}: no centreline.file given and none can be fitted from the track "
+                              f"({exc}); set centreline.file to a CSV of latitude_deg,longitude_deg from the "
+                              "mouth upstream (or a GeoPackage/GeoJSON line)") from None
     if c["reverse"]:
         return line.reversed(), "fitted from the track (reversed by centreline.reverse)"
     line, flipped = orient_by_tide(line, gauges, projector)
@@ -352,7 +361,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     stage("read GNSS")
     antennas, gnss_acc = load_gnss(cfg)
     port = antennas["port"]
-    crs = resolve_crs(cfg["survey"]["crs"], port["lon"], port["lat"])
+    crs = resolve_crs(cfg["survey"]["crs"], port["lon"], port["lat"], key=f"{cfg.path}: survey.crs")
     projector = Projector(crs)
 
     stage("position")
@@ -364,6 +373,12 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     centreline, cl_source = load_centreline(cfg, crs, epochs, all_gauges, projector)
     s, n, beyond = centreline.locate(sound.x.to_numpy(), sound.y.to_numpy(), max_offset=cfg["qc"]["max_offset_m"])
     sound["chainage_m"], sound["offset_m"] = s, n
+    located = sound.positioned.to_numpy()
+    if located.any() and beyond[located].mean() > 0.5:
+        raise CentrelineError(f"{cl_source}: the centreline does not reach the survey: {beyond[located].mean():.0%} of "
+                              f"the soundings lie beyond its ends or more than qc.max_offset_m = "
+                              f"{cfg['qc']['max_offset_m']:.0f} m from it; check the file and its CRS, or omit "
+                              "centreline.file to fit one from the track")
     es, _, _ = centreline.locate(epochs.x.to_numpy(), epochs.y.to_numpy())
     epochs["chainage_m"] = es
 
@@ -395,6 +410,13 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     else:  # lakes and impounded reaches
         level = np.full(len(sound), cfg["tide"]["constant_level_m"] or 0.0)
         tide_sigma, tide_flags = np.zeros(len(sound)), np.zeros(len(sound), np.int64)
+    if from_tables is not None and cfg["tide"]["mode"] == "tables":
+        no_tide = (tide_flags & Flag.NO_TIDE) != 0
+        if no_tide[located].mean() > 0.5:
+            lo, hi = (str(v)[:16] for v in tide.span)
+            raise TideError(f"{cfg['tide']['tables']}: the tide tables cover {lo} – {hi} UTC but the survey runs "
+                            f"{str(np.nanmin(times))[:16]} – {str(np.nanmax(times))[:16]} UTC; "
+                            f"{no_tide[located].mean():.0%} of the soundings have no tide. Use tables for the survey day")
     flags |= tide_flags
     sound["tide_m"], sound["tide_uncertainty_m"] = level, tide_sigma
 
