@@ -25,7 +25,7 @@ from .io.ppk import read_pos
 from .io.tides import Gauge, read_tide_tables
 from .profile import bin_by_chainage, pass_agreement
 from .qc import Flag
-from .reduce import reduce_soundings, water_surface_height
+from .reduce import reduce_soundings, transducer_draft
 from .separation import SeparationModel, build_separation, read_separation
 from .tide import RiverTide, TideFlag
 
@@ -110,6 +110,8 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
         "sentences": {k: int(v) for k, v in sorted(nm.counts.items())},
         "checksum_failures": int(sum(nm.checksum_failures.values())),
         "unparseable": int(nm.unparseable_count),
+        "unparseable_first": [{"line": ln, "reason": why, "text": txt} for ln, why, txt in nm.unparseable[:20]],
+        "checksum_failure_lines": [int(v) for v in nm.checksum_failure_lines[:20]],
         "comments_and_blank": int(nm.comments + nm.blank),
         "lines_reconcile": bool(nm.reconcile()),
         "ping_sentence": kind,
@@ -170,7 +172,8 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
     else:
         t = t_p
         ts = timebase.seconds_since(t, t[0])
-        heading = motion.heading_from_track(ts, p[:, 0], p[:, 1])
+        # course over ground stands in for heading; where the boat is too slow for a course, keep the last one
+        heading = pd.Series(motion.heading_from_track(ts, p[:, 0], p[:, 1])).ffill().bfill().fillna(0.0).to_numpy()
         roll = np.zeros(len(t))
         rp = p - motion.vessel_to_enu(v["port_antenna"], np.nan_to_num(heading), pitch, roll)
     if len(t) < 2:
@@ -184,20 +187,28 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
 
 
 def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame) -> pd.DataFrame:
-    """Interpolate epoch quantities to ping times; transducer position and height via the rotated lever arm."""
+    """Interpolate epoch quantities to ping times; transducer position, height and draft via the lever arm.
+
+    A ping is *positioned* when the horizontal position and heading can be interpolated; heights are
+    interpolated separately (a GGA log without geoid separation, say, has none): without them bed
+    elevation and CD height are NaN but depth below the surface still follows from the draft.
+    """
     v, max_gap = cfg["vessel"], cfg["gnss"]["max_gap_s"]
     t_src, t_q = epochs.time.to_numpy(), pings.time.to_numpy()
-    lin, ok = timebase.interp_at(t_src, epochs[["x", "y", "height", "roll_deg", "heave_m", "speed_ms"]].to_numpy(),
-                                 t_q, max_gap, method="cubic")
+    hor, ok = timebase.interp_at(t_src, epochs[["x", "y", "roll_deg", "speed_ms"]].to_numpy(), t_q, max_gap,
+                                 method="cubic")
+    vert, _ = timebase.interp_at(t_src, epochs[["height", "heave_m"]].to_numpy(), t_q, max_gap, method="cubic")
     heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap, method="cubic")
-    rp_x, rp_y, rp_h, roll, heave, speed = lin.T
+    rp_x, rp_y, roll, speed = hor.T
+    rp_h, heave = vert.T
     lever = motion.vessel_to_enu(v["transducer"], np.nan_to_num(heading), v["pitch_deg"], np.nan_to_num(roll))
     out = pings.copy()
     out["x"], out["y"] = rp_x + lever[:, 0], rp_y + lever[:, 1]
     out["transducer_height_m"] = rp_h + lever[:, 2]
     out["heading_deg"], out["roll_deg"], out["speed_ms"], out["heave_m"] = heading, roll, speed, heave
     out["squat_m"] = motion.squat(speed, v["squat_coefficient"])
-    out["water_surface_m"] = water_surface_height(rp_h, heave, out["squat_m"].to_numpy(), v["waterline_z"])
+    out["transducer_draft_m"] = transducer_draft(lever[:, 2], np.nan_to_num(heave), out["squat_m"].to_numpy(),
+                                                 v["waterline_z"])
     out["positioned"] = ok & ok_h
     return out
 
@@ -402,7 +413,8 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     times = sound.time.to_numpy()
     from_tables = tide_from_tables(tide, s, times) if tide is not None else None
     model = read_separation(cfg["tide"]["separation_model"]) if cfg["tide"]["separation_model"] else None
-    from_gnss = tide_from_gnss(model, s, sound.water_surface_m.to_numpy()) if model is not None else None
+    surface = sound.transducer_height_m.to_numpy() + sound.transducer_draft_m.to_numpy()
+    from_gnss = tide_from_gnss(model, s, surface) if model is not None else None
     if cfg["tide"]["mode"] == "gnss":
         level, tide_sigma, tide_flags = from_gnss
     elif from_tables is not None:
@@ -422,7 +434,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
 
     stage("reduce")
     red = reduce_soundings(sound.depth_raw_m.to_numpy(), sound.transducer_height_m.to_numpy(),
-                           sound.water_surface_m.to_numpy(), level)
+                           sound.transducer_draft_m.to_numpy(), level)
     for key, val in red.items():
         sound[key] = val
     sound["depth_cd_m"] = np.where(flags & (Flag.NO_DEPTH | Flag.NO_POSITION), np.nan, sound.depth_cd_m)

@@ -1,37 +1,43 @@
 """Reduction of soundings: bed elevation, depth below the surface, depth below chart datum, CD height.
 
     bed elevation        = transducer height − sounder depth (vertical beam)       (tide-independent)
-    depth below surface  = water-surface height − bed elevation
+    depth below surface  = sounder depth + transducer draft below the mean surface
+    water surface        = transducer height + transducer draft
     depth below CD       = depth below surface − tide            (tide = water level above CD)
     CD height            = water-surface height − tide           (ellipsoidal height of chart datum)
 
-The water-surface height is the mean surface at the boat: antenna-derived reference-point height with heave
-removed, moved to the waterline (static waterline offset plus squat).
+The draft is the transducer's depth below the *mean* water surface: static waterline, lever arm rotated by
+the attitude, squat, and heave taken out. Depth below the surface needs no GNSS height, so a survey with
+only horizontal positions still reduces to chart datum with a tide; bed elevation and CD height need heights.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["water_surface_height", "reduce_soundings"]
+__all__ = ["transducer_draft", "reduce_soundings"]
 
 
-def water_surface_height(rp_height, heave, squat_m, waterline_z: float) -> np.ndarray:
-    """Ellipsoidal height of the mean water surface at the vessel (m).
+def transducer_draft(lever_up, heave, squat_m, waterline_z: float) -> np.ndarray:
+    """Depth (m, positive down) of the transducer below the mean water surface.
 
-    The waterline sits ``waterline_z`` below the reference point (z down) when at rest; squat sinks the
-    hull, so the water stands ``squat`` higher on it; heave (up) is taken out to get the mean surface.
+    ``lever_up`` is the up component of the rotated reference-point → transducer lever arm (negative for a
+    transducer below the reference point). The static waterline lies ``waterline_z`` below the reference point
+    (z down); squat sinks the hull, raising the water on it; heave (up) lifts the transducer above its mean.
     """
-    return np.asarray(rp_height) - np.asarray(heave) - waterline_z + np.asarray(squat_m)
+    return -np.asarray(lever_up) - waterline_z + np.asarray(squat_m) - np.asarray(heave)
 
 
-def reduce_soundings(depth_below_transducer, transducer_height, surface_height, tide) -> dict[str, np.ndarray]:
+def reduce_soundings(depth_below_transducer, transducer_height, draft, tide) -> dict[str, np.ndarray]:
     """All reduced quantities per sounding, as a dict of arrays (NaN propagates)."""
-    bed = np.asarray(transducer_height) - np.asarray(depth_below_transducer)
-    depth_surface = np.asarray(surface_height) - bed
+    d = np.asarray(depth_below_transducer, float)
+    z_tr, draft, tide = (np.asarray(a, float) for a in (transducer_height, draft, tide))
+    depth_surface = d + draft
+    surface = z_tr + draft
     return {
-        "bed_elevation_m": bed,
+        "bed_elevation_m": z_tr - d,
         "depth_surface_m": depth_surface,
-        "depth_cd_m": depth_surface - np.asarray(tide),
-        "cd_height_m": np.asarray(surface_height) - np.asarray(tide),
+        "water_surface_m": surface,
+        "depth_cd_m": depth_surface - tide,
+        "cd_height_m": surface - tide,
     }

@@ -16,7 +16,6 @@ File format (CSV, ``#`` header lines hold ``key: value`` metadata)::
 
 from __future__ import annotations
 
-import datetime as dt
 import io
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -84,8 +83,7 @@ def build_separation(chainage, cd_height, passes, *, bin_m: float = 500.0, tide_
         tu = bin_by_chainage(chainage, tide_uncertainty, np.zeros(len(np.asarray(chainage))), bin_m, name="u")
         tu = tu.set_index("chainage_m").u_median.reindex(mean.index)
         sigma = np.sqrt(sigma ** 2 + (tu.fillna(0) / np.sqrt(npass)) ** 2)
-    meta = {"created": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), "bin_m": bin_m,
-            **(meta or {})}
+    meta = {"bin_m": bin_m, **(meta or {})}  # no wall-clock stamp: the same inputs give the same file
     return SeparationModel(mean.index.to_numpy(float), mean.to_numpy(float), sigma.to_numpy(float),
                            npass.to_numpy(), g.n.sum().to_numpy(), meta)
 

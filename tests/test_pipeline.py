@@ -128,3 +128,42 @@ def test_fitted_centreline_when_none_is_given(day, tmp_path):
     assert {g["name"] for g in res.summary["gauges_left_out"]} == {"Batu", "Tenggara", "Hulu"}
     assert [g.name for g in res.gauges] == ["Kuala"]
     assert res.summary["pings"]["per_flag"]["TIDE_HELD"] > 0.9 * res.summary["pings"]["soundings_layer"]
+
+
+def test_interrupted_run_keeps_previous_products(result, day, monkeypatch):
+    """Ctrl-C while the GeoPackage is being written leaves the previous products intact, no temp files."""
+    import riverdepth.io.gpkg as gpkg
+
+    out = day / "out"
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    real = gpkg.pyogrio.write_dataframe
+    calls = {"n": 0}
+
+    def interrupted(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(gpkg.pyogrio, "write_dataframe", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        process(day / "survey.toml", out, overwrite=True)
+    after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    assert after == before
+    assert not [p for p in out.iterdir() if ".tmp-" in p.name]
+
+
+def test_rerun_gives_identical_products(result, day, tmp_path):
+    """The same inputs give the same layers, profile, CD model and counts (wall-clock timings aside)."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    process(day / "survey.toml", a)
+    process(day / "survey.toml", b)
+    for name in ("profile.csv", "cd_separation.csv"):
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+    for layer, _ in pyogrio.list_layers(a / "survey.gpkg"):
+        pd.testing.assert_frame_equal(pyogrio.read_dataframe(a / "survey.gpkg", layer=layer),
+                                      pyogrio.read_dataframe(b / "survey.gpkg", layer=layer))
+    sa, sb = (json.loads((d / "summary.json").read_text()) for d in (a, b))
+    for volatile in ("timings_s", "processing_time_s", "products"):
+        sa.pop(volatile, None), sb.pop(volatile, None)
+    assert sa == sb

@@ -5,21 +5,28 @@ import pytest
 
 from riverdepth import qc
 from riverdepth.qc import Flag
-from riverdepth.reduce import reduce_soundings, water_surface_height
+from riverdepth.reduce import reduce_soundings, transducer_draft
 
 
 def test_reduction_identities():
     """bed = transducer − depth; depth_cd = depth_surface − tide; CD height = surface − tide."""
-    r = reduce_soundings(np.array([10.0]), np.array([47.4]), np.array([48.0]), np.array([1.5]))
+    r = reduce_soundings(np.array([10.0]), np.array([47.4]), np.array([0.6]), np.array([1.5]))
     assert r["bed_elevation_m"][0] == pytest.approx(37.4)
     assert r["depth_surface_m"][0] == pytest.approx(10.6)
+    assert r["water_surface_m"][0] == pytest.approx(48.0)
     assert r["depth_cd_m"][0] == pytest.approx(9.1)
     assert r["cd_height_m"][0] == pytest.approx(46.5)
 
 
-def test_water_surface_includes_squat_and_removes_heave():
-    """A vessel sunk 5 cm by squat has the water 5 cm higher relative to its reference point."""
-    assert water_surface_height(50.0, 0.1, 0.05, 0.2) == pytest.approx(50.0 - 0.1 - 0.2 + 0.05)
+def test_depth_below_cd_needs_no_height():
+    """Without a GNSS height, depth below CD still follows from the draft; bed elevation is NaN."""
+    r = reduce_soundings(np.array([10.0]), np.array([np.nan]), np.array([0.6]), np.array([1.5]))
+    assert r["depth_cd_m"][0] == pytest.approx(9.1) and np.isnan(r["bed_elevation_m"][0])
+
+
+def test_draft_includes_squat_and_removes_heave():
+    """Transducer 0.6 m below the RP at the waterline, sunk 5 cm by squat, lifted 0.1 m by a wave."""
+    assert transducer_draft(-0.6, 0.1, 0.05, 0.0) == pytest.approx(0.6 + 0.05 - 0.1)
 
 
 def test_depth_gate_flags():
