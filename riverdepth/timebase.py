@@ -87,4 +87,5 @@ def interp_angle_deg(t_src, deg, t_query, max_gap_s: float, *, method: str = "li
     """Interpolate an angle in degrees on the circle (359° → 1° passes through 0°); result in [0, 360)."""
     rad = np.radians(np.asarray(deg, float))
     cs, ok = interp_at(t_src, np.column_stack([np.cos(rad), np.sin(rad)]), t_query, max_gap_s, method=method)
-    return np.degrees(np.arctan2(cs[:, 1], cs[:, 0])) % 360.0, ok
+    deg = np.degrees(np.arctan2(cs[:, 1], cs[:, 0])) % 360.0
+    return np.where(deg >= 360.0, 0.0, deg), ok  # -1e-17 % 360 rounds to 360.0

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import ConfigError
 
-__all__ = ["SimConfig", "TIDE_SPEEDS_DEG_PER_H"]
+__all__ = ["SimConfig", "TIDE_SPEEDS_DEG_PER_H", "MESSY"]
 
 #: Angular speeds of the tidal constituents used (degrees per hour).
 TIDE_SPEEDS_DEG_PER_H = {
@@ -130,6 +130,24 @@ class SimConfig:
     dgps_sigma_v_m: float = 1.0
     dgps_tau_s: float = 60.0
 
+    # --- messy day: everything a real day throws at the processing (all off here; see messy()) ------
+    spike_fraction: float = 0.0          # of all pings: fish and weed, returns shallower than the bed, in bursts
+    spike_burst: tuple[int, int] = (1, 5)          # burst length range, pings
+    spike_shallower: tuple[float, float] = (0.2, 0.8)  # a burst is shallower by this fraction of the depth
+    float_stretches: int = 0             # stretches of float solutions (Q=2) in both .pos files, on the passes
+    float_minutes: tuple[float, float] = (1.0, 3.0)  # length range of one stretch
+    float_sigma_h_m: float = 0.15        # float error (AR(1), 20 s) per horizontal component ...
+    float_sigma_v_m: float = 0.25        # ... and vertical
+    outage_mode: str = "missing"         # base outage: "missing" epochs, or "single": Q=5 single-point epochs
+    single_sigma_h_m: float = 1.5        # single-point error per horizontal component (mostly common, slow)
+    single_sigma_v_m: float = 3.0
+    #: steps of the sounder logger's clock: (fraction of the day's duration, step s); negative = time goes back
+    clock_jumps: tuple[tuple[float, float], ...] = ()
+    duplicate_stamps: int = 0            # pings whose logger stamp repeats the previous ping's
+    garbage_bytes: int = 0               # a block of binary noise cutting a sounder log line ...
+    garbage_at: float = 0.5              # ... at this fraction of the log's lines
+    truncate_last_line: bool = False     # the sounder log ends in the middle of its last line
+
     def __post_init__(self):
         try:
             np.datetime64(self.start_utc, "ns")
@@ -151,6 +169,47 @@ class SimConfig:
                               "second (1, 2, 5, 10, ...) so the 1 Hz GNSS epochs fall on pings")
         if not 0 <= self.gnss_common_fraction <= 1:
             raise ConfigError(f"SimConfig.gnss_common_fraction = {self.gnss_common_fraction} must be in [0, 1]")
+        self._check_messy()
+
+    def _check_messy(self):
+        """Ranges of the messy-day knobs (one message per bad knob, naming what is accepted)."""
+        if not 0 <= self.spike_fraction < 0.2:
+            raise ConfigError(f"SimConfig.spike_fraction = {self.spike_fraction} must be in [0, 0.2)")
+        for name, lo_min in (("spike_burst", 1), ("float_minutes", 0.1)):
+            lo, hi = getattr(self, name)
+            if not lo_min <= lo <= hi:
+                raise ConfigError(f"SimConfig.{name} = {getattr(self, name)!r}: need {lo_min} <= low <= high")
+        lo, hi = self.spike_shallower
+        if not 0 < lo <= hi < 1:
+            raise ConfigError(f"SimConfig.spike_shallower = {self.spike_shallower!r}: need 0 < low <= high < 1")
+        if self.outage_mode not in ("missing", "single"):
+            raise ConfigError(f"SimConfig.outage_mode = {self.outage_mode!r}: expected 'missing' or 'single'")
+        for frac, step in self.clock_jumps:
+            if not (0 < frac < 1 and 0 < abs(step) <= 60):
+                raise ConfigError(f"SimConfig.clock_jumps entry ({frac}, {step}): need 0 < fraction < 1 and "
+                                  "0 < |step| <= 60 s")
+        for name in ("float_stretches", "duplicate_stamps", "garbage_bytes"):
+            if getattr(self, name) < 0:
+                raise ConfigError(f"SimConfig.{name} = {getattr(self, name)} must be >= 0")
+        if not 0 < self.garbage_at < 1:
+            raise ConfigError(f"SimConfig.garbage_at = {self.garbage_at} must be in (0, 1)")
+
+    @classmethod
+    def messy(cls, **changes) -> "SimConfig":
+        """A messy survey day: :data:`MESSY` knobs on top of the defaults, then ``changes``.
+
+        Spikes (fish, weed) everywhere, second echoes and dropouts as usual, four float stretches, a
+        30-minute base outage with single-point solutions, the sounder logger's clock stepping back 2 s,
+        a few duplicated logger stamps, 4 kB of binary garbage in the sounder log and a truncated last
+        line. Truth marks every injected ping (``truth/pings.csv`` status) and event (``truth.json`` "messy").
+        """
+        return cls(**{**MESSY, **changes})
+
+    @property
+    def is_messy(self) -> bool:
+        """True when any messy-day injection is on."""
+        return bool(self.spike_fraction or self.float_stretches or self.outage_mode != "missing" or self.clock_jumps
+                    or self.duplicate_stamps or self.garbage_bytes or self.truncate_last_line)
 
     def replace(self, **changes) -> "SimConfig":
         """A copy with some knobs changed (unknown names raise ConfigError)."""
@@ -161,3 +220,10 @@ class SimConfig:
         from dataclasses import replace
 
         return replace(self, **changes)
+
+
+#: The knobs :meth:`SimConfig.messy` turns on.
+MESSY = {
+    "spike_fraction": 0.005, "float_stretches": 4, "outage_mode": "single", "outage_minutes": 30.0,
+    "clock_jumps": ((0.45, -2.0),), "duplicate_stamps": 6, "garbage_bytes": 4096, "truncate_last_line": True,
+}

@@ -18,7 +18,8 @@ from ..io.ppk import write_pos
 from ..io.tides import Gauge, write_tide_tables
 from .boat import Track, outage_span, simulate_track, vessel_to_enu
 from .config import SimConfig
-from .formats import nav_lines, pings_csv_text, sounder_lines, survey_toml_text, write_lines
+from . import messy
+from .formats import nav_lines, pings_csv_text, sounder_lines, survey_toml_text, write_bytes, write_lines
 from .river import River
 
 __all__ = ["SimResult", "simulate_day"]
@@ -77,6 +78,48 @@ def _iso_ms(t) -> str:
     return str(np.datetime_as_string(np.datetime64(t, "ns"), unit="ms")) + "Z"
 
 
+def _messy_sounder(rngs, c: SimConfig, tr: Track, status, spike, t_log, outage, floats):
+    """Messy-day statuses and logger stamps: spikes, GNSS spans, clock jumps, duplicated stamps."""
+    status = np.where((status == "good") & spike, "spike", status)
+    good = status == "good"
+    if outage is not None and c.outage_mode == "single":
+        status = np.where(good & (tr.time > outage[0]) & (tr.time < outage[1]), "single_fix", status)
+    status = np.where((status == "good") & messy.span_pings(tr.time, floats), "float_fix", status)
+    t_log, jumps = messy.clock_jumps(t_log, tr.time, c)
+    t_log, dups = messy.duplicate_stamps(rngs["duplicates"], t_log, status == "good", c.duplicate_stamps,
+                                         avoid=[j["ping"] for j in jumps])
+    status = status.astype(object)
+    status[dups] = "duplicate_time"
+    status = status.astype(str)
+    info = {"clock_jumps": jumps, "duplicate_stamps": dups, "spike_pings": int(spike.sum())}
+    return status, t_log, info
+
+
+def _messy_truth(info: dict, status, c: SimConfig) -> dict:
+    """The "messy" section of truth.json: every injected event, with DPT line numbers as a reader counts them."""
+    shift_after = info.get("garbage", {}).get("ping", np.inf)
+    shift = info.get("garbage", {}).get("line_shift_after", 0)
+
+    def line_of(ping):  # 1-based line of a ping's DPT sentence (two lines per ping, garbage lines before it)
+        return int(2 * ping + 1 + (shift if ping > shift_after else 0))
+
+    out = {
+        "statuses": {k: {"pings": int((status == k).sum()), "caught_by": v} for k, v in messy.STATUS_FLAGS.items()},
+        "spikes": {"bursts": info["spike_bursts"], "pings": info["spike_pings"],
+                   "shallower_by_fraction_of_depth": list(c.spike_shallower)},
+        "float_fixes": info["float_fixes"],
+        "clock_jumps": [{"ping": j["ping"], "line": line_of(j["ping"]), "step_s": j["step_s"],
+                         "true_time_utc": _iso_ms(j["true_time"]), "stamp_before_utc": _iso_ms(j["stamp_before"]),
+                         "stamp_after_utc": _iso_ms(j["stamp_after"]), "previous_stamp_utc": _iso_ms(j["previous_stamp"]),
+                         "applies": "to this ping and every later one"} for j in info["clock_jumps"]],
+        "duplicate_stamps": [{"ping": int(i), "line": line_of(int(i))} for i in info["duplicate_stamps"]],
+        "garbage": info.get("garbage"),
+        "truncated_last_line": info.get("truncated_last_line"),
+        "dpt_sentences_damaged": 0,
+    }
+    return out
+
+
 def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> SimResult:
     """Simulate one survey day and write it to ``outdir`` (created; existing files are replaced).
 
@@ -85,6 +128,7 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     ``raw/gnss_stbd.pos`` (RTKLIB llh, GPST, 1 Hz, one base outage), ``raw/nav.nmea`` (DGPS GGA/RMC/ZDA
     at 1 Hz, CRLF), ``raw/sounder.log`` (logger-stamped DPT+DBT per ping) and ``truth/`` (pings.csv,
     centreline_true.csv, tide_series/, truth.json). ``progress`` is an optional callable(stage: str).
+    A messy configuration (:meth:`SimConfig.messy`) adds the injections of :mod:`riverdepth.sim.messy`.
     """
     t_run = _time.perf_counter()
     c = config
@@ -100,6 +144,8 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     n_ping = tr.time.size
     outage = outage_span(tr, c)
     out.mkdir(parents=True, exist_ok=True)
+    rng_messy = messy.messy_streams(c.seed) if c.is_messy else None
+    floats = messy.float_spans(rng_messy["float"], tr.time, tr.events, c, outage) if c.float_stretches else []
 
     # ---- transducer and the true bed under it (vertical beam) ----------------------------------
     step("sounder")
@@ -119,12 +165,22 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     rough = (st < c.rough_end_km * 1000.0) & ~drop
     echo, _ = _bursts(rng_sounder, rough, c.second_echo_fraction, c.second_echo_burst)
     depth = np.where(echo, 2.0 * d_true + rng_sounder.normal(0.0, c.second_echo_noise_m, n_ping), depth)
+    spike = np.zeros(n_ping, bool)
+    if c.spike_fraction:
+        spike, depth, n_spike_bursts = messy.inject_spikes(rng_messy["spikes"], depth, d_true, ~drop & ~echo, c)
     depth = np.where(drop, np.nan, depth)
     status = np.where(drop, "dropout", np.where(echo, "second_echo", "good"))
     jitter = rng_sounder.uniform(0.0, c.sounder_jitter_s, n_ping)
     t_log = tr.time + np.round((c.sounder_latency_s + jitter) * 1e9).astype("timedelta64[ns]")
     paths["sounder"] = out / "raw" / "sounder.log"
-    write_lines(paths["sounder"], sounder_lines(t_log, depth, zero))
+    if c.is_messy:
+        status, t_log, messy_info = _messy_sounder(rng_messy, c, tr, status, spike, t_log, outage, floats)
+        messy_info["spike_bursts"] = n_spike_bursts if c.spike_fraction else 0
+        data, damage = messy.damage_log(rng_messy["garbage"], sounder_lines(t_log, depth, zero), c)
+        messy_info.update(damage)
+        write_bytes(paths["sounder"], data)
+    else:
+        write_lines(paths["sounder"], sounder_lines(t_log, depth, zero))
 
     # ---- antennas: PPK .pos (cm noise, common + independent parts) and DGPS NMEA --------------
     step("gnss")
@@ -135,6 +191,11 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     has = np.ones(ne, bool)
     if outage is not None:
         has = ~((t1 > outage[0]) & (t1 < outage[1]))
+    single = np.zeros(ne, bool)
+    if outage is not None and c.outage_mode == "single":
+        single, has = ~has, np.ones(ne, bool)
+    flt = messy.span_pings(t1, floats, open_s=0.5) if floats else np.zeros(ne, bool)  # epochs inside the spans
+    errors = messy.gnss_errors(rng_messy, ne, flt, single, c) if flt.any() or single.any() else None
     proj = river.projector
     sig_h, sig_v, fc = c.gnss_sigma_h_m, c.gnss_sigma_v_m, c.gnss_common_fraction
     common = [_ar1(rng_gnss, ne, c.gnss_common_tau_s, np.sqrt(fc) * s) for s in (sig_h, sig_h, sig_v)]
@@ -145,6 +206,8 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
         antennas[key] = (ax, ay, az)
         white = [rng_gnss.normal(0.0, np.sqrt(1.0 - fc) * s, ne) for s in (sig_h, sig_h, sig_v)]
         px, py, pz = (a[k1] + cm + w for a, cm, w in zip((ax, ay, az), common, white))
+        if errors is not None:
+            px, py, pz = px + errors[key][:, 0], py + errors[key][:, 1], pz + errors[key][:, 2]
         lon, lat = proj.inverse(px, py)
         smooth = [_ar1(rng_gnss, ne, 600.0, 1.0) for _ in range(6)]
         sdn = np.clip(0.010 * (1 + 0.12 * smooth[0]), 0.006, 0.016)
@@ -153,11 +216,15 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
         nsat = np.clip(np.round(13 + 2.0 * smooth[3]), 10, 16)
         ratio = np.round(np.clip(10 ** (1.5 + 0.35 * smooth[4]), 10.0, 99.0), 1)
         sdne = 0.003 * np.tanh(smooth[5])
+        q = np.ones(ne, int)
+        if errors is not None:
+            q, nsat, sdn, sde, sdu, ratio = messy.degrade_quality(rng_messy["quality"], q, nsat, sdn, sde, sdu,
+                                                                  ratio, flt, single, c)
         paths[key] = out / "raw" / name
         gpst = t1 + np.timedelta64(c.leap_seconds, "s")
         h = has
         with atomic_path(paths[key]) as tmp:
-            write_pos(tmp, gpst[h], lat[h], lon[h], pz[h], np.ones(h.sum(), int), nsat[h], sdn[h], sde[h], sdu[h],
+            write_pos(tmp, gpst[h], lat[h], lon[h], pz[h], q[h], nsat[h], sdn[h], sde[h], sdu[h],
                       sdne=sdne[h], sdeu=-0.5 * sdne[h], sdun=0.4 * sdne[h], ratio=ratio[h],
                       extra_header=(f"inp file  : rover_{name[5:9]}.obs", "inp file  : base.obs", "inp file  : brdc.nav"))
 
@@ -235,7 +302,8 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
                  "geoid_separation_m": c.geoid_separation_m},
         "base_outage": None if outage is None else {
             "last_epoch_before_utc": _iso_ms(outage[0]), "first_epoch_after_utc": _iso_ms(outage[1]),
-            "gap_s": float((outage[1] - outage[0]) / _SEC), "missing_epochs": int(ne - has.sum())},
+            "gap_s": float((outage[1] - outage[0]) / _SEC), "missing_epochs": int(ne - has.sum()),
+            **({"mode": "single", "single_epochs": int(single.sum())} if c.outage_mode == "single" else {})},
         "vessel": {"port_antenna": list(c.port_antenna), "starboard_antenna": list(c.starboard_antenna),
                    "transducer": list(c.transducer), "waterline_z": 0.0, "squat_coefficient": c.squat_coefficient,
                    "squat_speed": "ground speed of the reference point",
@@ -248,6 +316,11 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
         "tide": {"lag_at_gauges_h": [round(float(river.tide_lag_s(g.chainage_m)) / 3600.0, 4) for g in river.gauges],
                  "tables_span_utc": [_iso_ms(t_lo), _iso_ms(t_hi)]},
     }
+    if c.is_messy:
+        stats["counts"].update({k: int((status == k).sum()) for k in ("spike", "float_fix", "single_fix", "duplicate_time")})
+        messy_info["float_fixes"] = [{"first_epoch_utc": _iso_ms(a), "last_epoch_utc": _iso_ms(b),
+                                      "epochs": int(((t1 >= a) & (t1 <= b)).sum())} for a, b in floats]
+        stats["messy"] = _messy_truth(messy_info, status, c)
     paths["truth_json"] = out / "truth" / "truth.json"
     atomic_write_text(paths["truth_json"], json.dumps(stats, indent=2) + "\n")
     paths["survey"] = out / "survey.toml"

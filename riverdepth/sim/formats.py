@@ -13,7 +13,7 @@ from ..io.atomic import atomic_path
 from ..io.nmea import format_sentence
 
 __all__ = [
-    "nmea_angles", "nmea_clock", "write_lines", "sounder_lines", "nav_lines", "pings_csv_text",
+    "nmea_angles", "nmea_clock", "write_lines", "write_bytes", "sounder_lines", "nav_lines", "pings_csv_text",
     "survey_toml_text",
 ]
 
@@ -27,6 +27,12 @@ def write_lines(path, lines: list[str], *, eol: str = "\n") -> None:
     with atomic_path(path) as tmp:
         with open(tmp, "w", encoding="ascii", newline="") as fh:
             fh.write(eol.join(lines) + (eol if lines else ""))
+
+
+def write_bytes(path, data: bytes) -> None:
+    """Write raw bytes atomically (a log with binary noise in it)."""
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
 
 
 def nmea_angles(deg, width: int, pos: str, neg: str):
