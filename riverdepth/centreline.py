@@ -7,8 +7,16 @@ distance from the point to that foot, **positive to the left bank when facing up
 polyline's direction). Past the two ends the line is taken as continuing straight, so there the offset is
 the perpendicular distance to the extended end segment and the point is flagged ``beyond``.
 
-All methods take scalars or arrays (broadcast together) and return arrays, shapely-2 style; coordinates are
-metres in the centreline's projected CRS.
+Distances are **grid** metres of the projected CRS by default. With ``distance="ground"`` chainage and
+offset are true distances on the ground at the river's height: each segment's grid length is divided by
+the combined factor ``k · R / (R + h)`` (``k`` the projection's point scale factor, integrated along the
+segment by Simpson's rule; ``R`` the Gaussian mean radius of the ellipsoid; ``h`` the ellipsoidal height).
+Offsets are scaled by the same local factor. :meth:`Centreline.describe` states which distance is used.
+
+The nearest segment comes from :class:`riverdepth.centreline_index.SegmentIndex` (a grid pyramid over the
+segments, vectorised, millions of points per second). Given a track (``time`` or ``track``), points that
+would jump to another limb of a tight meander are kept on the limb the track is on
+(:mod:`riverdepth.centreline_track`). All methods take scalars or arrays and return arrays, shapely-2 style.
 """
 
 from __future__ import annotations
@@ -23,9 +31,12 @@ from pyproj import CRS, Transformer
 from .errors import CentrelineError
 from .geodesy import Projector, resolve_crs
 
-__all__ = ["Centreline"]
+__all__ = ["Centreline", "DISTANCES", "parse_lat_lon"]
 
 log = logging.getLogger(__name__)
+
+#: accepted values of ``distance``
+DISTANCES = ("grid", "ground")
 
 
 class Centreline:
@@ -39,6 +50,10 @@ class Centreline:
         Projected CRS in metres (e.g. ``"EPSG:32750"``).
     name : str
         Label used in products and messages.
+    distance : {"grid", "ground"}
+        Chainage and offsets in grid metres of ``crs`` (default) or in ground metres (see module docstring).
+    height_m : float
+        Ellipsoidal height of the river (m) for the height factor of ground distances (default 0).
 
     Raises
     ------
@@ -46,12 +61,19 @@ class Centreline:
         Fewer than 2 distinct vertices, a non-finite vertex, or a closed or self-intersecting line.
     """
 
-    def __init__(self, x, y, crs, *, name: str = "centreline"):
+    def __init__(self, x, y, crs, *, name: str = "centreline", distance: str = "grid", height_m: float = 0.0):
         if crs is None or (isinstance(crs, str) and crs.lower() == "auto"):
             raise CentrelineError(f"{name}: crs = {crs!r}; give the projected CRS of x/y, e.g. 'EPSG:32750' "
                                   "('auto' is accepted only by from_lonlat and read)")
+        if distance not in DISTANCES:
+            raise CentrelineError(f"{name}: distance = {distance!r}; expected one of {', '.join(DISTANCES)}")
+        height_m = float(height_m)
+        if not (np.isfinite(height_m) and -1000.0 < height_m < 10000.0):
+            raise CentrelineError(f"{name}: height_m = {height_m!r}; expected an ellipsoidal height in metres")
         self.crs: CRS = resolve_crs(crs, key=f"{name} crs")
         self.name = str(name)
+        self.distance = distance
+        self.height_m = height_m
         x = np.asarray(x, dtype=float)
         y = np.asarray(y, dtype=float)
         if x.ndim != 1 or x.shape != y.shape:
@@ -69,11 +91,10 @@ class Centreline:
         x, y = x[keep], y[keep]
         if x.size < 2:
             raise CentrelineError(f"{name}: {x.size} distinct vertex(es); a centreline needs at least 2")
-        line = shapely.linestrings(x, y)
         if x.size > 2 and x[0] == x[-1] and y[0] == y[-1]:
             raise CentrelineError(f"{name}: the line is closed (first vertex = last); a centreline runs "
                                   "from the mouth upstream and must not loop")
-        if not shapely.is_simple(line):
+        if not shapely.is_simple(shapely.linestrings(x, y)):
             raise CentrelineError(f"{name}: the line intersects itself{_crossing_note(x, y)}; "
                                   "fix the vertices (or fit with a larger smooth_m)")
         self._x, self._y = x, y
@@ -86,30 +107,39 @@ class Centreline:
         self._dx = np.diff(x)
         self._dy = np.diff(y)
         self._seg_len = np.hypot(self._dx, self._dy)
-        vc = np.concatenate(([0.0], np.cumsum(self._seg_len)))
+        # public (grid or ground) metres per grid metre, per segment
+        self._gf = _ground_per_grid(x, y, self.crs, height_m) if distance == "ground" else np.ones(self._dx.size)
+        self._vc_grid = np.concatenate(([0.0], np.cumsum(self._seg_len)))
+        vc = self._vc_grid if distance == "grid" else np.concatenate(([0.0], np.cumsum(self._seg_len * self._gf)))
         vc.flags.writeable = False
         self._vc = vc
-        self._tree = None  # STRtree over segments, built on first locate
+        self._index = None  # SegmentIndex, built on first locate
 
     # --- constructors ------------------------------------------------------------------------------------
 
     @classmethod
-    def from_lonlat(cls, lon, lat, crs, *, name: str = "centreline") -> "Centreline":
-        """From WGS 84 ``lon``/``lat`` (degrees, mouth first); ``crs`` may be ``"auto"`` (UTM zone of the line)."""
+    def from_lonlat(cls, lon, lat, crs, *, name: str = "centreline", **kwargs) -> "Centreline":
+        """From WGS 84 ``lon``/``lat`` (degrees, mouth first); ``crs`` may be ``"auto"`` (UTM zone of the line).
+
+        Other keywords (``distance``, ``height_m``) go to the constructor.
+        """
         lon = np.asarray(lon, dtype=float)
         lat = np.asarray(lat, dtype=float)
         target = resolve_crs(crs, lon, lat, key=f"{name} crs")
         x, y = Projector(target).forward(lon, lat)
-        return cls(x, y, target, name=name)
+        return cls(x, y, target, name=name, **kwargs)
 
     @classmethod
-    def read(cls, path, crs, *, layer: str | None = None, reverse: bool = False) -> "Centreline":
+    def read(cls, path, crs, *, layer: str | None = None, reverse: bool = False, mouth=None,
+             **kwargs) -> "Centreline":
         """Read a centreline file and project it to ``crs`` (``"auto"``: the UTM zone of the line).
 
         ``path`` is a CSV of lat/lon (columns ``latitude_deg``/``longitude_deg``, ``lat``/``lon`` or
         ``latitude``/``longitude``, any case; rows from the mouth upstream), or a GeoPackage, GeoJSON or
         Shapefile (first LineString/MultiLineString layer, or ``layer``; any CRS). Parts that join end to
-        end are merged; the line keeps the file's direction unless ``reverse=True``.
+        end are merged. Orientation: the file's direction, turned round if ``reverse=True``; or, with
+        ``mouth`` (``"lat,lon"`` or ``(lon, lat)``, degrees), chainage 0 at the end nearer that point.
+        Other keywords (``distance``, ``height_m``) go to the constructor.
         See :func:`riverdepth.io.vectors.read_line` for the errors raised.
         """
         from .io.vectors import read_line
@@ -127,51 +157,92 @@ class Centreline:
         if reverse:
             x, y = np.asarray(x)[::-1], np.asarray(y)[::-1]
         try:
-            return cls(x, y, target, name=name)
+            line = cls(x, y, target, name=name, **kwargs)
         except CentrelineError as exc:
             raise CentrelineError(f"{src.source}: {exc}") from None
+        if mouth is not None:
+            line = line.oriented(*Projector(target).forward(*parse_lat_lon(mouth, f"{src.source}: mouth")))
+        return line
 
     @classmethod
-    def fit(cls, x, y, crs, *, spacing: float = 50.0, smooth_m: float = 300.0,
-            name: str = "centreline") -> "Centreline":
-        """Fit a centreline to a survey track (time-ordered positions in metres, NaN gaps allowed).
+    def fit(cls, x, y, crs, *, spacing: float = 50.0, smooth_m: float = 1000.0, tolerance: float = 0.05,
+            track=None, vertex_spacing: float = 5.0, name: str = "centreline", **kwargs) -> "Centreline":
+        """Fit a centreline to survey tracks: time-ordered positions (metres, NaN gaps allowed).
 
-        Algorithm (simple and robust, for a track of one or more passes along the river); ``h`` below is
-        the pass hysteresis ``max(smooth_m, 4·spacing)``:
-
-        1. Passes. Positions are projected on the track's main axis (first principal component) and the
-           track is split into passes where that coordinate turns back by more than ``h`` from its running
-           extreme (stops, jitter and small manoeuvres do not split a pass); the cut is at the extreme.
-        2. First guess: the pass of largest along-axis extent, less ``h/2`` at an end where it turns into
-           another pass, averaged in bins of ``spacing`` along the axis (a stop collapses into one bin),
-           resampled every ``spacing`` metres of arc length and smoothed.
-        3. Centring, done twice: every point is located on the current line (the line extended straight
-           past its ends, so the line can grow) and the passes are split again along that chainage, so a
-           turn is cut at its apex. Mean chainage and offset are taken per pass and chainage bin — a pass
-           counts once per bin however long the boat stayed there — each pass is interpolated across its
-           own gaps, and the passes present in a bin are averaged: the line lands midway between passes.
-           The means are mapped back to x/y (the end bins reach the first and last point), resampled and
-           smoothed. Points in a turn (within r of the apex chainage, r = half the distance between the
-           two passes' median offsets, the radius of a U-turn across the river) are left out, since a turn
-           crosses the river and centres nothing: the line ends about r short of a U-turn's apex.
-           Where only one pass covers a stretch, the line follows that pass.
-
-        Smoothing is a Savitzky–Golay filter (cubic) over a window of ``smooth_m`` metres of arc length: it
-        removes the boat's weaving but keeps river bends (a moving average would cut bends inwards).
-        The main axis assumes the river does not turn back by more than 90° from its overall direction over
-        the surveyed reach; for a long winding reach, fit pieces or load a drawn centreline.
-
-        Orientation: the line runs the way the boat travelled on the first long pass (the first whose
-        along-axis extent is at least half the largest). A day that starts by going upstream thus gives a
-        mouth→upstream line; otherwise call :meth:`reversed`.
-
-        Raises :class:`CentrelineError` for a track too short or the fitted line unusable (self-crossing).
+        ``spacing``: chainage bin (m) in which the passes are averaged; ``smooth_m``: smoothing window (m)
+        along the river — about twice the river width and shorter than its bends; ``tolerance`` (m): the
+        iteration stops when the line moves less, and the result is simplified within it; the smoothed
+        line is sampled every ``vertex_spacing`` m before that. ``track`` (optional, like ``x``) tells
+        the separate tracks (files, days, vessels) concatenated in ``x``/``y`` apart: a new track starts
+        where its value changes. The line runs the way the first long pass went. The algorithm is
+        described in :mod:`riverdepth.centreline_fit`; the line carries ``fit_report`` (per pass, how far
+        its points are from the line). Other keywords (``distance``, ``height_m``) go to the constructor.
         """
-        return _fit(cls, x, y, crs, spacing=float(spacing), smooth_m=float(smooth_m), name=name)
+        from .centreline_fit import fit_tracks
+
+        return fit_tracks(cls, x, y, crs, spacing=float(spacing), smooth_m=float(smooth_m),
+                          tolerance=float(tolerance), track=track, vertex_spacing=float(vertex_spacing),
+                          name=name, **kwargs)
+
+    @classmethod
+    def from_polygon(cls, polygon, crs, *, spacing: float | None = None, smooth_m: float | None = None,
+                     mouth=None, name: str = "centreline", **kwargs) -> "Centreline":
+        """Centreline of a river polygon (shapely Polygon/MultiPolygon in ``crs``): its medial line, spurs removed.
+
+        ``mouth``: ``(x, y)`` in ``crs``; chainage 0 is at the end nearer it (default: the line's own
+        direction, arbitrary). See :func:`riverdepth.centreline_skeleton.polygon_centreline`.
+        """
+        from .centreline_skeleton import polygon_centreline
+
+        x, y = polygon_centreline(polygon, spacing=spacing, smooth_m=smooth_m)
+        line = cls(x, y, crs, name=name, **kwargs)
+        return line if mouth is None else line.oriented(*mouth)
+
+    @classmethod
+    def from_banks(cls, left, right, crs, *, spacing: float | None = None, smooth_m: float | None = None,
+                   name: str = "centreline", **kwargs) -> "Centreline":
+        """Centreline between two bank lines (``(x, y)`` arrays or shapely LineStrings in ``crs``).
+
+        The banks may be drawn in either direction; chainage 0 is at the end where the first bank starts.
+        See :func:`riverdepth.centreline_skeleton.banks_centreline`.
+        """
+        from .centreline_skeleton import banks_centreline
+
+        x, y = banks_centreline(left, right, spacing=spacing, smooth_m=smooth_m)
+        return cls(x, y, crs, name=name, **kwargs)
+
+    # --- variants ------------------------------------------------------------------------------------------
+
+    def _like(self, x, y, **changes) -> "Centreline":
+        kw = {"name": self.name, "distance": self.distance, "height_m": self.height_m, **changes}
+        line = type(self)(x, y, self.crs, **kw)
+        if hasattr(self, "fit_report"):
+            line.fit_report = self.fit_report
+        return line
 
     def reversed(self) -> "Centreline":
         """The same line run the other way (chainage measured from the other end; offsets change sign)."""
-        return type(self)(self._x[::-1], self._y[::-1], self.crs, name=self.name)
+        line = self._like(self._x[::-1], self._y[::-1])
+        if hasattr(self, "fit_report"):
+            from .centreline_fit import reverse_report
+
+            line.fit_report = reverse_report(self.fit_report, self.length)
+        return line
+
+    def oriented(self, mouth_x: float, mouth_y: float) -> "Centreline":
+        """This line with chainage 0 at the end nearer the point ``(mouth_x, mouth_y)`` (in :attr:`crs`)."""
+        d0 = np.hypot(self._x[0] - mouth_x, self._y[0] - mouth_y)
+        d1 = np.hypot(self._x[-1] - mouth_x, self._y[-1] - mouth_y)
+        if not (np.isfinite(d0) and np.isfinite(d1)):
+            raise CentrelineError(f"{self.name}: mouth = ({mouth_x!r}, {mouth_y!r}) is not a finite point")
+        return self.reversed() if d1 < d0 else self
+
+    def with_distance(self, distance: str, height_m: float | None = None) -> "Centreline":
+        """The same line with chainage in ``"grid"`` or ``"ground"`` metres (``height_m`` for ground)."""
+        line = self._like(self._x, self._y, distance=distance,
+                          height_m=self.height_m if height_m is None else height_m)
+        line._index = self._index  # same segments: the same index
+        return line
 
     # --- attributes --------------------------------------------------------------------------------------
 
@@ -192,25 +263,55 @@ class Centreline:
 
     @property
     def length(self) -> float:
-        """Length of the line, metres."""
+        """Length of the line, metres (grid or ground, see :attr:`distance`)."""
         return float(self._vc[-1])
 
+    @property
+    def grid_length(self) -> float:
+        """Length of the line in grid metres of :attr:`crs`."""
+        return float(self._seg_len.sum())
+
+    def describe(self) -> dict:
+        """What the chainage means: distance kind, CRS, grid length, and for ground distance the factors used."""
+        info = {"distance": self.distance, "crs": self.crs.to_string(), "grid_length_m": round(self.grid_length, 3),
+                "vertices": int(self._x.size)}
+        if self.distance == "ground":
+            info["height_m"] = self.height_m
+            info["ground_per_grid"] = [round(float(self._gf.min()), 9), round(float(self._gf.max()), 9)]
+        return info
+
+    def distance_note(self) -> str:
+        """One line for products: ``"chainage in grid metres of EPSG:32750"`` or the ground equivalent."""
+        if self.distance == "grid":
+            return f"chainage in grid metres of {self.crs.to_string()}"
+        return f"chainage in ground metres at ellipsoidal height {self.height_m:.1f} m ({self.crs.to_string()})"
+
     def __repr__(self) -> str:
-        return (f"Centreline({self.name!r}, {self._x.size} vertices, length {self.length:.1f} m, "
-                f"{self.crs.to_string()})")
+        return (f"Centreline({self.name!r}, {self._x.size} vertices, length {self.length:.1f} m "
+                f"({self.distance}), {self.crs.to_string()})")
 
     def __getstate__(self):
         state = self.__dict__.copy()
-        state["_tree"] = None  # rebuilt on demand
+        state["_index"] = None  # rebuilt on demand
         return state
 
     def to_shapely(self) -> shapely.LineString:
         """The line as a shapely LineString in :attr:`crs` coordinates."""
         return shapely.linestrings(self._x, self._y)
 
+    @property
+    def index(self):
+        """The :class:`~riverdepth.centreline_index.SegmentIndex` of the segments (built on first use)."""
+        if self._index is None:
+            from .centreline_index import SegmentIndex
+
+            self._index = SegmentIndex(self._x0, self._y0, self._dx, self._dy)
+        return self._index
+
     # --- chainage and offset -----------------------------------------------------------------------------
 
-    def locate(self, x, y, *, max_offset: float | None = None, extend: bool = False):
+    def locate(self, x, y, *, max_offset: float | None = None, extend: bool = False, time=None, track=None,
+               max_speed: float = 10.0, tolerance: float = 25.0):
         """Chainage, offset and a ``beyond`` flag of points ``x``/``y`` (metres, any broadcastable shapes).
 
         Returns ``(chainage_m, offset_m, beyond)``. ``offset_m`` is positive to the left of the line's
@@ -220,8 +321,15 @@ class Centreline:
         the offset is the perpendicular distance to the extended end segment — or where
         ``|offset| > max_offset``. NaN coordinates give NaN chainage and offset with ``beyond`` False.
 
-        The nearest segment comes from a shapely STRtree; a point equidistant from several segments (e.g.
-        on the bisector inside a bend) takes the one with the lowest index, i.e. the smallest chainage.
+        Without a track, each point takes its nearest segment; a point equidistant from several segments
+        (e.g. on the bisector inside a bend) takes the lowest index, i.e. the smallest chainage.
+
+        Along a track — ``time`` (datetime64 or seconds, like ``x``) and/or ``track`` (track ids like
+        ``x``, or ``True`` for "one track, in the given order") — chainage may change between successive
+        points by at most ``max_speed`` (m/s) × the time between them + ``tolerance`` (m); without
+        ``time``, by at most twice the distance travelled + ``tolerance``. A run of points that jumps by more
+        (to the other limb of a tight meander) is located again on the segments the track can have reached,
+        continuing from the longest consistent run; see :func:`riverdepth.centreline_track.continuous_segments`.
 
         >>> line = Centreline([0, 100], [0, 0], "EPSG:32750")
         >>> line.locate([50, -10, np.nan], [5, 0, 0])
@@ -231,39 +339,45 @@ class Centreline:
         shape = x.shape
         px = x.ravel() - self._ox
         py = y.ravel() - self._oy
-        chain = np.full(px.size, np.nan)
-        offset = np.full(px.size, np.nan)
+        finite = np.isfinite(px) & np.isfinite(py)
+        every = bool(finite.all())
+        chain = np.empty(px.size) if every else np.full(px.size, np.nan)
+        offset = np.empty(px.size) if every else np.full(px.size, np.nan)
         beyond = np.zeros(px.size, bool)
-        ok = np.flatnonzero(np.isfinite(px) & np.isfinite(py))
+        ok = np.arange(px.size) if every else np.flatnonzero(finite)
         if ok.size:
-            seg = self._nearest_segment(px[ok], py[ok])
-            c, n, b = self._project(px[ok], py[ok], seg, extend)
-            chain[ok], offset[ok], beyond[ok] = c, n, b
+            qx, qy = (px, py) if every else (px[ok], py[ok])
+            seg = self.index.nearest(qx, qy)
+            if time is not None or (track is not None and track is not False):
+                from .centreline_track import continuous_segments
+
+                seg = continuous_segments(self, qx, qy, seg, ok, shape, time=time, track=track,
+                                          max_speed=float(max_speed), tolerance=float(tolerance))
+            step = 1 << 16  # in blocks that stay in the CPU cache
+            for a in range(0, ok.size, step):
+                c, n, b = self._project(qx[a:a + step], qy[a:a + step], seg[a:a + step], extend)
+                if every:
+                    chain[a:a + step], offset[a:a + step], beyond[a:a + step] = c, n, b
+                else:
+                    dest = ok[a:a + step]
+                    chain[dest], offset[dest], beyond[dest] = c, n, b
         if max_offset is not None:
             beyond |= np.abs(offset) > float(max_offset)  # NaN compares False
         return chain.reshape(shape), offset.reshape(shape), beyond.reshape(shape)
 
-    def _nearest_segment(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-        """Index of the nearest segment per point (lowest index on ties); local coordinates."""
-        if self._tree is None:
-            segs = shapely.linestrings(np.stack([np.stack([self._x0, self._y0], -1),
-                                                 np.stack([self._x0 + self._dx, self._y0 + self._dy], -1)], 1))
-            self._tree = shapely.STRtree(segs)
-        inp, tree_idx = self._tree.query_nearest(shapely.points(px, py), all_matches=True)
-        best = np.full(px.size, np.iinfo(np.int64).max, dtype=np.int64)
-        np.minimum.at(best, inp, tree_idx)  # ties come in no order: keep the lowest segment index
-        return best
+    def _grid_chainage(self, px, py, seg):
+        """Grid chainage (clamped to each segment) of local points on segments ``seg`` (for continuity)."""
+        t = ((px - self._x0[seg]) * self._dx[seg] + (py - self._y0[seg]) * self._dy[seg]) / self._seg_len[seg] ** 2
+        return self._vc_grid[seg] + np.clip(t, 0.0, 1.0) * self._seg_len[seg]
 
     def _project(self, px, py, seg, extend: bool):
         """Chainage, offset, beyond of local points ``px``/``py`` on segments ``seg``."""
-        x0, y0, dx, dy, ln = self._x0[seg], self._y0[seg], self._dx[seg], self._dy[seg], self._seg_len[seg]
-        rx, ry = px - x0, py - y0
+        dx, dy, ln = self._dx[seg], self._dy[seg], self._seg_len[seg]
+        rx, ry = px - self._x0[seg], py - self._y0[seg]
         t = (rx * dx + ry * dy) / (ln * ln)
         cross = dx * ry - dy * rx  # > 0: left of the segment direction
         nseg = self._dx.size
-        before = (seg == 0) & (t < 0)
-        after = (seg == nseg - 1) & (t > 1)
-        beyond = before | after
+        beyond = ((seg == 0) & (t < 0)) | ((seg == nseg - 1) & (t > 1))
         tc = np.clip(t, 0.0, 1.0)
         # inside a segment the offset is the perpendicular distance; at an inner vertex (the point lies in
         # the wedge outside a bend) it is the distance to the vertex, signed as for both adjacent segments
@@ -275,11 +389,12 @@ class Centreline:
             cross_nb = self._dx[nb] * (py[w] - self._y0[nb]) - self._dy[nb] * (px[w] - self._x0[nb])
             dist = np.hypot(rx[w] - tc[w] * dx[w], ry[w] - tc[w] * dy[w])
             offset[w] = np.sign(cross[w] + cross_nb) * dist
-        chain = self._vc[seg] + (t if extend else tc) * ln
         if extend:
-            inner = ~beyond
-            chain[inner] = self._vc[seg[inner]] + tc[inner] * ln[inner]
-        return chain, offset, beyond
+            tc = np.where(beyond, t, tc)
+        if self.distance == "grid":
+            return self._vc[seg] + tc * ln, offset, beyond
+        gf = self._gf[seg]
+        return self._vc[seg] + tc * ln * gf, offset * gf, beyond
 
     def point_at(self, chainage, offset=0.0, *, extend: bool = False):
         """Inverse of :meth:`locate`: x, y (metres) at ``chainage`` and left-positive ``offset``.
@@ -290,8 +405,9 @@ class Centreline:
         chainage, offset = np.broadcast_arrays(np.asarray(chainage, dtype=float), np.asarray(offset, dtype=float))
         seg, t, bad = self._segment_at(chainage, extend)
         ux, uy = self._dx[seg] / self._seg_len[seg], self._dy[seg] / self._seg_len[seg]
-        x = self._ox + self._x0[seg] + t * self._dx[seg] - offset * uy
-        y = self._oy + self._y0[seg] + t * self._dy[seg] + offset * ux
+        n = offset / self._gf[seg]
+        x = self._ox + self._x0[seg] + t * self._dx[seg] - n * uy
+        y = self._oy + self._y0[seg] + t * self._dy[seg] + n * ux
         return np.where(bad, np.nan, x), np.where(bad, np.nan, y)
 
     def direction_at(self, chainage) -> np.ndarray:
@@ -301,14 +417,13 @@ class Centreline:
         """
         seg, _, bad = self._segment_at(np.asarray(chainage, dtype=float), False)
         az = np.degrees(np.arctan2(self._dx[seg], self._dy[seg])) % 360.0
-        az = np.where(bad, np.nan, az)
-        return az
+        return np.where(bad, np.nan, az)
 
     def _segment_at(self, chainage: np.ndarray, extend: bool):
         """(segment index, parameter t along it, invalid mask) for chainages."""
         nseg = self._dx.size
         seg = np.clip(np.searchsorted(self._vc, chainage, side="right") - 1, 0, nseg - 1)
-        t = (chainage - self._vc[seg]) / self._seg_len[seg]
+        t = (chainage - self._vc[seg]) / (self._seg_len[seg] * self._gf[seg])
         bad = ~np.isfinite(chainage)
         if not extend:
             # a tolerance of a few ulps of the length keeps L == length (and its rounding) valid
@@ -316,18 +431,129 @@ class Centreline:
             bad |= (chainage < -eps) | (chainage > self.length + eps)
         return seg, t, bad
 
-    def stations(self, interval: float = 1000.0) -> dict[str, np.ndarray]:
-        """Posts every ``interval`` metres from the mouth: ``chainage_m``, ``x``, ``y``, ``azimuth_deg``
-        (direction of the line there) and ``label`` (``"km 0"``, ``"km 12"``, ``"km 12.5"``)."""
+    # --- stations and cross-sections -------------------------------------------------------------------------
+
+    def _chainages(self, interval, at, what: str) -> np.ndarray:
+        if at is not None:
+            chain = np.atleast_1d(np.asarray(at, dtype=float))
+            bad = ~np.isfinite(chain) | (chain < 0) | (chain > self.length * (1 + 1e-12))
+            if bad.any():
+                raise CentrelineError(f"{self.name}: {what} at chainage {float(chain[bad][0])!r} m; the line runs "
+                                      f"from 0 to {self.length:.1f} m")
+            return np.minimum(chain, self.length)
         interval = float(interval)
         if not (interval > 0 and np.isfinite(interval)):
-            raise CentrelineError(f"{self.name}: station interval = {interval!r}; use a positive number of metres")
+            raise CentrelineError(f"{self.name}: {what} interval = {interval!r}; use a positive number of metres")
         # a post at the very end survives rounding: 40000 m / 1000 gives 41 posts, not 40
         count = int(np.floor(self.length / interval * (1 + 1e-12))) + 1
-        chain = np.minimum(np.arange(count) * interval, self.length)
+        return np.minimum(np.arange(count) * interval, self.length)
+
+    def stations(self, interval: float = 1000.0, *, at=None) -> dict[str, np.ndarray]:
+        """Posts every ``interval`` metres from the mouth (or at the chainages ``at``): ``chainage_m``, ``x``,
+        ``y``, ``azimuth_deg`` (direction of the line there) and ``label`` (``"km 0"``, ``"km 12.5"``)."""
+        chain = self._chainages(interval, at, "station")
         x, y = self.point_at(chain)
         labels = np.array([f"km {c / 1000.0:g}" for c in chain])  # one per post, not per sounding
         return {"chainage_m": chain, "x": x, "y": y, "azimuth_deg": self.direction_at(chain), "label": labels}
+
+    def sections(self, interval: float = 1000.0, *, at=None, width=None, polygon=None) -> dict[str, np.ndarray]:
+        """Cross-section lines perpendicular to the line every ``interval`` metres (or at chainages ``at``).
+
+        Each section runs from the right bank to the left bank (facing upstream) through the centreline
+        point. Its extent: ``width`` (metres, total; a number, an array per section or a function of
+        chainage) split evenly both sides; and/or clipped to ``polygon`` (a shapely (Multi)Polygon of the
+        river in :attr:`crs`), keeping the piece through the centreline point. At a vertex the section is
+        perpendicular to the bisector of the two segments. Returns ``chainage_m``, ``x``, ``y`` (centre),
+        ``azimuth_deg`` (direction of the line), ``right_m``, ``left_m`` (extent each side, in
+        :attr:`distance` metres; NaN where the centre is outside the polygon) and ``geometry`` (shapely
+        LineStrings, empty where there is no section).
+        """
+        if width is None and polygon is None:
+            raise CentrelineError(f"{self.name}: sections need a width (m) or a river polygon to clip to")
+        chain = self._chainages(interval, at, "section")
+        cx, cy = self.point_at(chain)
+        seg, t, _ = self._segment_at(chain, False)
+        ux, uy = self._dx[seg] / self._seg_len[seg], self._dy[seg] / self._seg_len[seg]
+        at_vertex = (np.abs(t) < 1e-9) & (seg > 0)  # bisector with the segment before
+        if at_vertex.any():
+            p = seg[at_vertex] - 1
+            bx, by = ux[at_vertex] + self._dx[p] / self._seg_len[p], uy[at_vertex] + self._dy[p] / self._seg_len[p]
+            nb = np.hypot(bx, by)
+            ok = nb > 1e-12
+            ux[np.flatnonzero(at_vertex)[ok]] = bx[ok] / nb[ok]
+            uy[np.flatnonzero(at_vertex)[ok]] = by[ok] / nb[ok]
+        gf = self._gf[seg]
+        if width is not None:
+            w = np.asarray(width(chain) if callable(width) else width, dtype=float)
+            half = np.broadcast_to(w, chain.shape) / 2.0 / gf  # grid metres
+            if not (np.all(np.isfinite(half)) and np.all(half > 0)):
+                raise CentrelineError(f"{self.name}: section width {width!r} must be positive metres")
+        else:
+            bx0, by0, bx1, by1 = shapely.bounds(polygon)
+            half = np.full(chain.shape, 2.0 * float(np.hypot(bx1 - bx0, by1 - by0)) + 1.0)
+        # left normal (-uy, ux); from right (-half) to left (+half)
+        rx_, ry_ = cx + half * uy, cy - half * ux
+        lx_, ly_ = cx - half * uy, cy + half * ux
+        geoms = shapely.linestrings(np.stack([np.stack([rx_, ry_], -1), np.stack([lx_, ly_], -1)], 1))
+        right, left = half * gf, half * gf
+        if polygon is not None:
+            geoms, right, left = _clip_sections(geoms, polygon, cx, cy, ux, uy, gf)
+        return {"chainage_m": chain, "x": cx, "y": cy, "azimuth_deg": np.degrees(np.arctan2(ux, uy)) % 360.0,
+                "right_m": right, "left_m": left, "geometry": geoms}
+
+
+def _clip_sections(geoms, polygon, cx, cy, ux, uy, gf):
+    """Clip section lines to ``polygon``, keeping the piece through each centre point."""
+    pieces = shapely.intersection(geoms, polygon)
+    centre = shapely.points(cx, cy)
+    out = np.empty(len(geoms), dtype=object)
+    right = np.full(len(geoms), np.nan)
+    left = np.full(len(geoms), np.nan)
+    for i, piece in enumerate(pieces):  # per section: a few hundred per river
+        parts = shapely.get_parts(piece)
+        parts = parts[shapely.get_type_id(parts) == 1] if parts.size else parts
+        hit = parts[shapely.dwithin(parts, centre[i], 1e-6)] if parts.size else parts
+        if hit.size == 0:
+            out[i] = shapely.LineString()
+            continue
+        seg = hit[0]
+        xy = shapely.get_coordinates(seg)
+        along = (xy[:, 0] - cx[i]) * -uy[i] + (xy[:, 1] - cy[i]) * ux[i]  # left-positive
+        right[i], left[i] = -along.min() * gf[i], along.max() * gf[i]
+        out[i] = seg
+    return out, right, left
+
+
+def parse_lat_lon(value, where: str) -> tuple[float, float]:
+    """``(lon, lat)`` degrees from a ``(lon, lat)`` pair or a ``"lat,lon"`` string (as people write it)."""
+    if isinstance(value, str):
+        try:
+            lat, lon = (float(v) for v in value.split(","))
+        except ValueError:
+            raise CentrelineError(f"{where} = {value!r}: expected 'lat,lon' in degrees, e.g. '-0.98,117.32'") from None
+    else:
+        lon, lat = (float(v) for v in value)
+    if not (-90 <= lat <= 90 and -180 <= lon <= 360):
+        raise CentrelineError(f"{where} = {value!r}: latitude {lat} / longitude {lon} out of range")
+    return lon, lat
+
+
+def _ground_per_grid(x, y, crs: CRS, height_m: float) -> np.ndarray:
+    """Ground metres per grid metre of each segment: 1 / (k · R/(R+h)), k by Simpson's rule along it."""
+    from pyproj import Proj
+
+    xm, ym = 0.5 * (x[:-1] + x[1:]), 0.5 * (y[:-1] + y[1:])
+    proj = Proj(crs)
+    lon, lat = proj(np.concatenate((x, xm)), np.concatenate((y, ym)), inverse=True)
+    f = proj.get_factors(lon, lat)
+    k = np.sqrt(np.asarray(f.meridional_scale) * np.asarray(f.parallel_scale))  # exact for conformal CRSs
+    ell = crs.ellipsoid
+    a, e2 = ell.semi_major_metre, 1.0 - (ell.semi_minor_metre / ell.semi_major_metre) ** 2
+    s2 = np.sin(np.radians(lat)) ** 2
+    radius = a * np.sqrt(1.0 - e2) / (1.0 - e2 * s2)  # Gaussian mean radius sqrt(M·N)
+    inv = (radius + height_m) / (radius * k)  # ground per grid at each sample
+    nv = x.size
+    return (inv[:nv - 1] + 4.0 * inv[nv:] + inv[1:nv]) / 6.0
 
 
 def _crossing_note(x: np.ndarray, y: np.ndarray) -> str:
@@ -342,179 +568,3 @@ def _crossing_note(x: np.ndarray, y: np.ndarray) -> str:
     p = shapely.intersection(segs[i], segs[j])
     c = shapely.get_coordinates(p)[0]
     return f" (segments {i} and {j} cross near x={c[0]:.1f}, y={c[1]:.1f})"
-
-
-# --- fitting -------------------------------------------------------------------------------------------------
-
-def _smooth_resample(px: np.ndarray, py: np.ndarray, spacing: float, smooth_m: float):
-    """Resample an ordered point sequence every ``spacing`` m of arc length and smooth it (Savitzky–Golay)."""
-    from scipy.signal import savgol_filter
-
-    step = np.hypot(np.diff(px), np.diff(py))
-    keep = np.concatenate(([True], step > 0))
-    px, py = px[keep], py[keep]
-    s = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(px), np.diff(py)))))
-    if s[-1] <= 0:
-        return px, py
-    n = max(int(np.ceil(s[-1] / spacing)) + 1, 2)
-    si = np.linspace(0.0, s[-1], n)
-    xi, yi = np.interp(si, s, px), np.interp(si, s, py)
-    window = int(round(smooth_m / (s[-1] / (n - 1))))
-    window += 1 - window % 2  # odd
-    window = min(window, n - (1 - n % 2))
-    if window >= 5:
-        xi = savgol_filter(xi, window, 3, mode="interp")
-        yi = savgol_filter(yi, window, 3, mode="interp")
-    return xi, yi
-
-
-def _split_passes(s: np.ndarray, hysteresis: float) -> np.ndarray:
-    """Pass number of each sample of the along-axis coordinate ``s`` (no NaN), split at reversals.
-
-    A reversal is confirmed once ``s`` has moved back ``hysteresis`` from its running extreme; the pass
-    boundary is placed at that extreme. The loop runs over the samples where ``s`` enters a new step of
-    hysteresis/8, not over every record.
-    """
-    q = np.floor(s / (hysteresis / 8.0)).astype(np.int64)
-    change = np.flatnonzero(np.concatenate(([True], q[1:] != q[:-1])))
-    qs = q[change].tolist()
-    cuts = []
-    direction, hi, lo, ext = 0, 0, 0, 0
-    for k in range(1, len(qs)):  # per step of the quantised axis position
-        if direction == 0:  # not yet moved a full hysteresis: track both extremes
-            hi = k if qs[k] > qs[hi] else hi
-            lo = k if qs[k] < qs[lo] else lo
-            if qs[hi] - qs[lo] >= 8:
-                direction = 1 if hi > lo else -1
-                ext = max(hi, lo)
-        elif direction * (qs[k] - qs[ext]) > 0:
-            ext = k
-        elif direction * (qs[ext] - qs[k]) >= 8:
-            cuts.append((ext, direction))
-            direction, ext = -direction, k
-    bounds = np.append(change, s.size)
-    cut_idx = []
-    for e, d in cuts:  # place each cut at the extreme sample inside the extreme step
-        a, b = bounds[e], bounds[e + 1]
-        cut_idx.append(a + int(np.argmax(d * s[a:b])))
-    return np.searchsorted(np.asarray(cut_idx, dtype=np.int64), np.arange(s.size), side="right")
-
-
-def _turn_points(chain, off, pass_id, spacing: float, hyst: float) -> np.ndarray:
-    """Mask of the points in the turns between passes (they cross the river and centre nothing).
-
-    At a turn between passes a and b, at apex chainage L0, the points of a and b within r of L0 are
-    turn points, with r = half the distance between the passes' median offsets (the turning radius of
-    a U-turn from one side to the other), at least ``spacing`` and at most ``hyst``.
-    """
-    turn = np.zeros(chain.size, bool)
-    for c in np.flatnonzero(np.diff(pass_id)) + 1:  # per turn
-        a, b = pass_id[c - 1], pass_id[c]
-        in_a, in_b = pass_id == a, pass_id == b
-        r = np.clip(abs(np.median(off[in_a]) - np.median(off[in_b])) / 2.0, spacing, hyst)
-        side = 1.0 if chain[c] > np.median(chain[in_a]) else -1.0  # apex is a maximum or a minimum
-        turn |= (in_a | in_b) & (side * (chain - chain[c]) > -r)
-    return turn
-
-
-def _group_mean(keys: np.ndarray, *values: np.ndarray):
-    """Unique ``keys`` and the mean of each of ``values`` per key."""
-    uniq, inv = np.unique(keys, return_inverse=True)
-    count = np.bincount(inv)
-    return (uniq, *(np.bincount(inv, weights=v) / count for v in values))
-
-
-def _fit(cls, x, y, crs, *, spacing: float, smooth_m: float, name: str) -> Centreline:
-    if not (spacing > 0 and smooth_m >= 0):
-        raise CentrelineError(f"fit: spacing = {spacing!r} m and smooth_m = {smooth_m!r} m; "
-                              "use spacing > 0 and smooth_m >= 0")
-    x = np.asarray(x, dtype=float).ravel()
-    y = np.asarray(y, dtype=float).ravel()
-    if x.shape != y.shape:
-        raise CentrelineError(f"fit: x and y have {x.size} and {y.size} values; they must match")
-    ok = np.isfinite(x) & np.isfinite(y)
-    px, py = x[ok], y[ok]
-    if px.size < 3:
-        raise CentrelineError(f"fit: {px.size} finite positions of {x.size}; need a track of at least 3")
-    cx, cy = px.mean(), py.mean()
-    # main axis = first principal component of the track
-    cov = np.cov(np.stack([px - cx, py - cy]))
-    _, vecs = np.linalg.eigh(cov)
-    ax, ay = vecs[:, -1]
-    s = (px - cx) * ax + (py - cy) * ay
-    hyst = max(smooth_m, 4.0 * spacing)
-    if np.ptp(s) < 2 * spacing:
-        raise CentrelineError(f"fit: the track spans only {np.ptp(s):.1f} m along its main axis; "
-                              f"need at least 2·spacing = {2 * spacing:g} m")
-    pass_id = _split_passes(s, hyst)
-    npass = int(pass_id[-1]) + 1
-    first = np.searchsorted(pass_id, np.arange(npass))
-    last = np.searchsorted(pass_id, np.arange(npass), side="right") - 1
-    extent = np.array([np.ptp(s[a:b + 1]) for a, b in zip(first, last)])  # per pass
-    best = int(np.argmax(extent))
-    lead = int(np.flatnonzero(extent >= 0.5 * extent[best])[0])
-    log.debug("fit: %d passes, along-axis extents %s m", npass, np.round(extent, 1))
-
-    # first guess: the longest pass, binned along the axis
-    sel = pass_id == best
-    sb = s[sel]
-    lo, hi = sb.min(), sb.max()
-    # leave out the half-turns at its ends (a turn crosses the river), keeping at least half the pass
-    trim = min(hyst / 2.0, (hi - lo) / 4.0)
-    keep = np.ones(sb.size, bool)
-    if best > 0:
-        keep &= np.abs(sb - sb[0]) > trim
-    if best < npass - 1:
-        keep &= np.abs(sb - sb[-1]) > trim
-    sel = np.flatnonzero(sel)[keep]
-    _, gx, gy = _group_mean(np.floor(s[sel] / spacing), px[sel], py[sel])
-    if gx.size < 2:
-        raise CentrelineError("fit: the longest pass covers fewer than 2 bins; use a smaller spacing")
-    lx, ly = _smooth_resample(gx, gy, spacing, smooth_m)
-    # orient along the lead pass's direction of travel
-    lead_dir = s[last[lead]] - s[first[lead]]
-    if ((lx[-1] - lx[0]) * ax + (ly[-1] - ly[0]) * ay) * lead_dir < 0:
-        lx, ly = lx[::-1], ly[::-1]
-    line = _provisional(cls, lx, ly, crs, name)
-
-    for _ in range(2):
-        chain, off, _b = line.locate(px, py, extend=True)
-        pass_id = _split_passes(chain, hyst)  # along the river now: a turn is cut at its apex
-        use = ~_turn_points(chain, off, pass_id, spacing, hyst)
-        if use.sum() < 3:
-            use[:] = True
-        chain, off, pid = chain[use], off[use], pass_id[use]
-        bins = np.floor(chain / spacing).astype(np.int64)
-        b0 = int(bins.min())
-        span = int(bins.max()) - b0 + 1
-        # per (pass, bin) means: each pass counts once per bin however long the boat stayed there
-        ukey, mc, mo = _group_mean(pid * span + (bins - b0), chain, off)
-        upass, ubin = ukey // span, ukey % span
-        # each pass is interpolated over its own gaps (NaN gaps, a bin skipped at speed), so a bin inside
-        # the range of two passes always sees both and the line does not jump to one of them
-        sum_c = np.zeros(span)
-        sum_o = np.zeros(span)
-        cnt = np.zeros(span)
-        for k in np.unique(upass):  # per pass
-            m = upass == k
-            grid = np.arange(ubin[m][0], ubin[m][-1] + 1)
-            sum_c[grid] += np.interp(grid, ubin[m], mc[m])
-            sum_o[grid] += np.interp(grid, ubin[m], mo[m])
-            cnt[grid] += 1
-        used = cnt > 0
-        bc, bo = sum_c[used] / cnt[used], sum_o[used] / cnt[used]
-        bc[0], bc[-1] = chain.min(), chain.max()  # reach the first and last point, not the bin means
-        if bc.size < 2:
-            raise CentrelineError("fit: the track collapses to fewer than 2 chainage bins")
-        nx, ny = line.point_at(bc, bo, extend=True)
-        lx, ly = _smooth_resample(nx, ny, spacing, smooth_m)
-        line = _provisional(cls, lx, ly, crs, name)
-    return line
-
-
-def _provisional(cls, lx, ly, crs, name) -> Centreline:
-    try:
-        return cls(lx, ly, crs, name=name)
-    except CentrelineError as exc:
-        raise CentrelineError(f"fit: the fitted line is not usable ({exc}); try a larger smooth_m or "
-                              "fit each pass separately") from None

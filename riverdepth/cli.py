@@ -19,6 +19,8 @@ typical day:
   riverdepth demo                                  simulate a survey day into demo-survey/ and process it
   riverdepth inspect raw/sounder.log               what is in a raw log before you process it
   riverdepth process survey.toml -o out/           reduce the day to chart datum; open out/survey.gpkg in QGIS
+  riverdepth centreline fit raw/*.pos -o cl.gpkg   fit a centreline to the tracks
+  riverdepth chainage cl.gpkg --points pts.csv     chainage and offset of points
 
 errors are one line; add --debug for the full traceback.
 """
@@ -59,8 +61,37 @@ def cmd_process(args) -> int:
     if not args.quiet:
         for line in _summary_lines(result.summary):
             print(line)
-        print(f"wrote {args.output}/ (survey.gpkg, profile.csv, profile.png, summary.json) in {time.perf_counter() - t0:.1f} s")
-        print(f"next: open {Path(args.output) / 'survey.gpkg'} in QGIS, {Path(args.output) / 'profile.png'} in an image viewer")
+        written = ", ".join(Path(v).name for v in (result.summary.get("products") or {}).values())
+        print(f"wrote {args.output}/ ({written or 'nothing'}) in {time.perf_counter() - t0:.1f} s")
+        print(f"next: open {Path(args.output) / 'report.html'} in a browser, {Path(args.output) / 'survey.gpkg'} and "
+              f"{Path(args.output) / 'bed_surface.tif'} in QGIS")
+    return 0
+
+
+def cmd_grid(args) -> int:
+    from .products import regrid
+
+    overrides = {"cell_m": args.cell, "anisotropy": args.anisotropy, "corridor_across_m": args.corridor_across,
+                 "corridor_along_m": args.corridor_along, "grid_extent": args.extent,
+                 "contour_interval_m": args.contour_interval, "cross_sections_m": args.sections}
+    t0 = time.perf_counter()
+    g = regrid(args.folder, overrides=overrides)
+    if not args.quiet:
+        c, a = g["cells"], g["area_km2"]
+        print(f"bed surface: {g['shape'][0]} × {g['shape'][1]} cells of {g['params']['cell_m']:g} m; surveyed "
+              f"{c['surveyed']:,} cells ({a['surveyed']:.3f} km²), interpolated {c['interpolated']:,} "
+              f"({a['interpolated']:.3f} km²) in {time.perf_counter() - t0:.1f} s")
+        print(f"wrote {Path(args.folder) / 'bed_surface.tif'}, layers contours/coverage/cross_sections of survey.gpkg, "
+              f"grid figures; next: riverdepth report {args.folder}")
+    return 0
+
+
+def cmd_report(args) -> int:
+    from .products import rereport
+
+    path = rereport(args.folder)
+    if not args.quiet:
+        print(f"wrote {path} — open it in a browser")
     return 0
 
 
@@ -77,7 +108,7 @@ def cmd_demo(args) -> int:
     t0 = time.perf_counter()
     if not args.quiet:
         print(f"simulating a survey day into {folder}/ …", flush=True)
-    simulate_day(folder, SimConfig(seed=args.seed))
+    simulate_day(folder, SimConfig.messy(seed=args.seed) if args.messy else SimConfig(seed=args.seed))
     t1 = time.perf_counter()
     result = process(folder / "survey.toml", out, overwrite=True, progress=not args.quiet)
     t2 = time.perf_counter()
@@ -114,6 +145,159 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def _tide_source(args):
+    from .centreline import Centreline
+    from .tide import load_tide_source
+
+    line = Centreline.read(args.centreline, "auto") if args.centreline else None
+    return load_tide_source(args.source, centreline=line, beyond=args.beyond), line
+
+
+def cmd_tide_level(args) -> int:
+    from .tide.report import level_at, resolve_place
+
+    src, line = _tide_source(args)
+    info = level_at(src, resolve_place(src, args.chainage_km, args.at, centreline=line), args.time)
+    if args.json:
+        print(json.dumps(info, indent=2, ensure_ascii=False))
+    if info["level_m"] is None:
+        why = ("beyond the end gauges and --beyond refuse" if "BEYOND_GAUGES" in info["flags"] else
+               f"the source covers {' .. '.join(str(t)[:16] for t in src.span)} UTC")
+        raise RiverdepthError(f"{args.source}: no tide at {info['place']}, {info['time_utc']} "
+                              f"({', '.join(info['flags'])}): {why}")
+    if not args.json:
+        gauge = info.get("gauge_a") or info.get("gauge")
+        between = (f" between {info['gauge_a']} and {info['gauge_b']} (w {info['w']:.4f});" if info.get("gauge_b")
+                   and info["gauge_a"] != info["gauge_b"] else "" if info["place"] == f"gauge {gauge}" else f" gauge {gauge};")
+        print(f"{info['place']}, {info['time_utc']}:{between} flags {', '.join(info['flags'])}; "
+              f"uncertainty ±{info['uncertainty_m']:.3f} m (1 σ); m above {info['datum'] or 'the datum'}:")
+        print(f"{info['level_m']:.3f}")
+    return 0
+
+
+def cmd_tide_series(args) -> int:
+    import numpy as np
+
+    from .errors import OutputExistsError
+    from .io.tides import write_series_csv
+    from .tide.report import parse_step, resolve_place, series_between
+
+    src, line = _tide_source(args)
+    place = resolve_place(src, args.chainage_km, args.at, centreline=line)
+    t, level, _ = series_between(src, place, args.start, args.end, parse_step(args.step))
+    if args.output:
+        if Path(args.output).exists() and not args.overwrite:
+            raise OutputExistsError(f"{args.output}: exists; pass --overwrite to replace it")
+        write_series_csv(args.output, t, level, header_comment=f"riverdepth tide series {args.source}: {place.text}")
+        if not args.quiet:
+            print(f"wrote {args.output}: {t.size} rows, {int(np.isnan(level).sum())} without a level")
+    else:
+        print("time,level_m")
+        for a, b in zip(np.datetime_as_string(t, unit="s").tolist(), level.tolist()):
+            print(f"{a}Z,{b:.4f}" if b == b else f"{a}Z,")
+    return 0
+
+
+def cmd_tide_plot(args) -> int:
+    from .errors import OutputExistsError
+    from .tide.report import plot_day, resolve_place
+
+    src, line = _tide_source(args)
+    places = [resolve_place(src, km, None, centreline=line) for km in args.chainage_km or []]
+    if args.at:
+        places.append(resolve_place(src, None, args.at, centreline=line))
+    if Path(args.output).exists() and not args.overwrite:
+        raise OutputExistsError(f"{args.output}: exists; pass --overwrite to replace it")
+    path = plot_day(src, args.output, date=args.date, places=places)
+    if not args.quiet:
+        print(f"wrote {path}")
+    return 0
+
+
+def _line_options(q) -> None:
+    """Options shared by `centreline fit` and `chainage`: CRS, orientation, grid or ground distance."""
+    q.add_argument("--crs", default="auto", help="projected CRS to work in, e.g. EPSG:32750 (default: UTM zone of the data)")
+    q.add_argument("--mouth", metavar="LAT,LON", help="chainage 0 at the end nearer this point "
+                                                     "(write --mouth=-0.98,117.3 for a negative latitude)")
+    q.add_argument("--reverse", action="store_true", help="turn the line round (chainage from the other end)")
+    q.add_argument("--distance", choices=["grid", "ground"], default="grid",
+                   help="chainage in grid metres of the CRS (default) or true ground metres (scale factor, height)")
+    q.add_argument("--height", type=float, default=0.0, metavar="M",
+                   help="ellipsoidal height of the river for --distance ground (default 0)")
+
+
+def _oriented(line, args):
+    from .centreline import parse_lat_lon
+    from .geodesy import Projector
+
+    if args.mouth:
+        return line.oriented(*Projector(line.crs).forward(*parse_lat_lon(args.mouth, "--mouth")))
+    return line.reversed() if args.reverse else line
+
+
+def cmd_centreline_fit(args) -> int:
+    import numpy as np
+
+    from .centreline import Centreline
+    from .errors import OutputExistsError
+    from .geodesy import Projector, resolve_crs
+    from .io.vectors import read_track, write_centreline
+
+    out = Path(args.output)
+    if out.exists() and not args.overwrite:
+        raise OutputExistsError(f"{out}: exists; pass --overwrite to replace it")
+    tracks = [read_track(path) for path in args.tracks]
+    lon = np.concatenate([t.lon for t in tracks])
+    lat = np.concatenate([t.lat for t in tracks])
+    crs = resolve_crs(args.crs, lon, lat, key="--crs")
+    x, y = Projector(crs).forward(lon, lat)
+    line = Centreline.fit(x, y, crs, spacing=args.spacing, smooth_m=args.smooth, tolerance=args.tolerance,
+                          track=np.concatenate([np.full(len(t), k) for k, t in enumerate(tracks)]),
+                          name=out.stem, distance=args.distance, height_m=args.height)
+    line = _oriented(line, args)
+    rep = line.fit_report
+    write_centreline(out, line, stations=args.stations,
+                     attributes={"source": f"fitted from {len(tracks)} track(s)",
+                                 "p95_offset_of_points_m": rep["offset_of_points_m"]["p95_abs"]})
+    if args.json:
+        print(json.dumps(rep, indent=2))
+    elif not args.quiet:
+        print(f"centreline: {line.x.size} vertices, {line.length / 1000:.3f} km ({line.distance_note()}), from "
+              f"{len(tracks)} track(s), {rep['points']} positions, {len(rep['passes'])} passes")
+        for ps in rep["passes"]:
+            print(f"pass {ps['pass']} (track {ps['track']}, {ps['direction']}, km "
+                  f"{ps['chainage_m'][0] / 1000:.2f}–{ps['chainage_m'][1] / 1000:.2f}, {ps['points']} points): "
+                  f"offset from the line median {ps['median_offset_m']:+.1f} m, rms {ps['rms_offset_m']:.1f} m, "
+                  f"max {ps['max_abs_offset_m']:.1f} m")
+        state = "converged" if rep["converged"] else "NOT converged"
+        print(f"{state} after {rep['iterations']} iterations (last shift {rep['last_shift_m']:.3f} m, tolerance "
+              f"{rep['tolerance_m']:g} m); wrote {out}")
+    return 0
+
+
+def cmd_chainage(args) -> int:
+    from .centreline import Centreline
+    from .errors import OutputExistsError
+    from .io.atomic import atomic_write_text
+    from .io.vectors import locate_points, read_points
+
+    line = Centreline.read(args.centreline, args.crs, layer=args.layer, distance=args.distance, height_m=args.height)
+    line = _oriented(line, args)
+    table = read_points(args.points)
+    frame = locate_points(line, table, xy_crs=args.xy_crs, track=args.track, max_offset=args.max_offset)
+    text = frame.to_csv(index=False)
+    if args.output:
+        if Path(args.output).exists() and not args.overwrite:
+            raise OutputExistsError(f"{args.output}: exists; pass --overwrite to replace it")
+        atomic_write_text(args.output, text)
+    else:
+        sys.stdout.write(text)
+    if not args.quiet:
+        print(f"{len(frame)} points, {int(frame.beyond.sum())} beyond the ends or max offset; {line.distance_note()}"
+              + (f"; wrote {args.output}" if args.output else ""), file=sys.stderr)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="riverdepth", formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EPILOG,
@@ -124,12 +308,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("process", help="process a survey day described by survey.toml",
                        description="Read the raw logs named in SURVEY_TOML, position and tide-correct every ping, "
-                                   "and write survey.gpkg, profile.csv, profile.png and summary.json.")
+                                   "and write survey.gpkg, bed_surface.tif, nearest_approach.csv, profile.csv, "
+                                   "profile.png, figures/, report.html and summary.json.")
     p.add_argument("config", metavar="SURVEY_TOML", help="survey configuration (see README, 'survey.toml')")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder (created if missing)")
     p.add_argument("--overwrite", action="store_true", help="replace existing products in DIR")
-    p.add_argument("--products", nargs="+", choices=["gpkg", "profile_csv", "profile_png", "summary"],
-                   help="write only these products (default: all)")
+    p.add_argument("--products", nargs="+", metavar="NAME",
+                   choices=["gpkg", "grid", "approach", "profile_csv", "profile_png", "figures", "report", "summary"],
+                   help="write only these products (default: all): gpkg (survey.gpkg), grid (bed_surface.tif), "
+                        "approach (nearest_approach.csv), profile_csv, profile_png, figures (figures/*.png), "
+                        "report (report.html, needs summary and figures), summary (summary.json)")
     _common(p)
     p.set_defaults(func=cmd_process)
 
@@ -138,6 +326,10 @@ def build_parser() -> argparse.ArgumentParser:
                                    "and the simulator's truth) into FOLDER, then process it into FOLDER/out.")
     p.add_argument("folder", nargs="?", default="demo-survey", metavar="FOLDER", help="default: demo-survey")
     p.add_argument("--seed", type=int, default=2026, help="simulation seed (default 2026)")
+    p.add_argument("--messy", action="store_true",
+                   help="a messy day: fish and weed spikes, float fixes, a 30-min single-point base outage, the "
+                        "sounder clock stepping back 2 s, duplicated stamps, binary garbage and a truncated last "
+                        "line in the sounder log (truth/truth.json lists every injection)")
     p.add_argument("--overwrite", action="store_true", help="regenerate FOLDER if it already holds a survey")
     _common(p)
     p.set_defaults(func=cmd_demo)
@@ -150,12 +342,145 @@ def build_parser() -> argparse.ArgumentParser:
     _common(p)
     p.set_defaults(func=cmd_inspect)
 
+    p = sub.add_parser("grid", help="redo the bed surface of an output folder (other cell size, anisotropy, ...)",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       description="Grid the accepted soundings of FOLDER/survey.gpkg again, in channel coordinates, "
+                                   "and replace FOLDER/bed_surface.tif, the contours, coverage and cross_sections "
+                                   "layers of survey.gpkg, the grid figures and the grid entry of summary.json. "
+                                   "Unset options keep the survey's [products] settings.",
+                       epilog="example:\n  riverdepth grid out/ --cell 5 --sections 12000 12500 13000\n"
+                              "  riverdepth report out/            # then refresh the report")
+    p.add_argument("folder", metavar="FOLDER", help="output folder of `riverdepth process`")
+    p.add_argument("--cell", type=float, metavar="M", help="cell size, m (default 10)")
+    p.add_argument("--anisotropy", type=float, metavar="RATIO", help="along:across ratio of the variogram (default 3)")
+    p.add_argument("--corridor-across", type=float, metavar="M", help="surveyed corridor half-width across, m (20)")
+    p.add_argument("--corridor-along", type=float, metavar="M", help="surveyed corridor reach along, m (200)")
+    p.add_argument("--extent", choices=["band", "corridor"], help="grid the band between passes too, or only the "
+                                                                  "surveyed corridor (default band)")
+    p.add_argument("--contour-interval", type=float, metavar="M", help="contour interval, m (default 1)")
+    p.add_argument("--sections", type=float, nargs="+", metavar="CHAINAGE_M", help="cross-section chainages, m")
+    _common(p)
+    p.set_defaults(func=cmd_grid)
+
+    p = sub.add_parser("report", help="redo report.html of an output folder",
+                       description="Write FOLDER/report.html again from FOLDER/summary.json, FOLDER/figures and "
+                                   "FOLDER/nearest_approach.csv (e.g. after `riverdepth grid`).")
+    p.add_argument("folder", metavar="FOLDER", help="output folder of `riverdepth process`")
+    _common(p)
+    p.set_defaults(func=cmd_report)
+
     p = sub.add_parser("simulate", help="only write a simulated survey day (no processing)")
     p.add_argument("folder", metavar="FOLDER")
     p.add_argument("--seed", type=int, default=2026)
     p.add_argument("--overwrite", action="store_true")
     _common(p)
     p.set_defaults(func=cmd_simulate)
+
+    tide = sub.add_parser(
+        "tide", help="water level at a place and time from tide tables, series, harmonics, ...",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Water level (m above chart datum) from a tide SOURCE: a tide-table directory (gauges.csv, "
+                    "each gauge a table, series, harmonic constants, shape-aware table, secondary port or "
+                    "constant; see README, 'Tide sources') or a single gauge file (CSV or Rijkswaterstaat DIA "
+                    "high/low waters or series).",
+        epilog="examples:\n"
+               "  riverdepth tide level tide_tables/mahakam_2006-08-02 --chainage-km 41.543 --time 2006-08-02T03:28:00Z\n"
+               "  riverdepth tide level tide_tables/mahakam_2006-08-02 --at=-0.6,117.2 --time 2006-08-02T06:00Z --json\n"
+               "  riverdepth tide series tide_tables/vlissingen_2019 --start 2019-03-01 --end 2019-03-02 --step 10min\n"
+               "  riverdepth tide plot tide_tables/mahakam_2006-08-02 --chainage-km 20 -o mahakam.png")
+    tsub = tide.add_subparsers(dest="tide_command", metavar="TIDE_COMMAND")
+    tide.set_defaults(func=lambda a: (tide.print_help(), 1)[1], verbose=0, quiet=False, debug=False)
+
+    def tide_common(q, *, place=True):
+        q.add_argument("source", metavar="SOURCE", help="tide-table directory or a single gauge file")
+        if place:
+            g = q.add_mutually_exclusive_group()
+            g.add_argument("--chainage-km", type=float, metavar="KM", help="chainage along the river (km from the mouth)")
+            g.add_argument("--at", metavar="LAT,LON", help="a position (WGS 84 degrees), located on the centreline "
+                                                          "(write --at=-0.5,117.1 for a negative latitude)")
+        q.add_argument("--beyond", choices=["hold", "refuse"], default="hold",
+                       help="beyond the end gauges: hold the nearest gauge (flagged) or give no level")
+        q.add_argument("--centreline", metavar="FILE", help="centreline for --at and for placing gauges "
+                                                            "(default: SOURCE/centreline.csv)")
+        _common(q)
+
+    p = tsub.add_parser("level", help="the level at one place and time (last line: metres above CD)",
+                        description="Print the tide at a chainage or position and a UTC time; the last line is the "
+                                    "level in metres above chart datum (--json for level, uncertainty, gauges, flags).")
+    tide_common(p)
+    p.add_argument("--time", required=True, metavar="ISO", help="UTC time, e.g. 2006-08-02T03:28:00Z")
+    p.add_argument("--json", action="store_true", help="print a JSON object instead")
+    p.set_defaults(func=cmd_tide_level)
+
+    p = tsub.add_parser("series", help="CSV time,level_m from START to END every STEP",
+                        description="Write the tide at one place as CSV 'time,level_m' (UTC, metres above CD; empty "
+                                    "where there is no level) to stdout or -o FILE.")
+    tide_common(p)
+    p.add_argument("--start", required=True, metavar="ISO", help="first time (UTC)")
+    p.add_argument("--end", required=True, metavar="ISO", help="last time (UTC, included)")
+    p.add_argument("--step", default="10min", help="time step: 10min, 30s, 1h (default 10min)")
+    p.add_argument("-o", "--output", metavar="FILE", help="write the CSV here instead of stdout")
+    p.add_argument("--overwrite", action="store_true", help="replace FILE if it exists")
+    p.set_defaults(func=cmd_tide_series)
+
+    p = tsub.add_parser("plot", help="draw the curves at each gauge (and at chainages) for a day",
+                        description="Draw one UTC day of the level at every gauge (dots: its high/low waters) and, "
+                                    "with --chainage-km or --at, along the river with its ±1 σ band.")
+    tide_common(p, place=False)
+    p.add_argument("--chainage-km", type=float, action="append", metavar="KM", help="also draw the level here (repeatable)")
+    p.add_argument("--at", metavar="LAT,LON", help="also draw the level at this position")
+    p.add_argument("--date", metavar="YYYY-MM-DD", help="UTC day to draw (default: the first day of the source)")
+    p.add_argument("-o", "--output", default="tide.png", metavar="FILE", help="figure file (.png, .pdf, .svg; default tide.png)")
+    p.add_argument("--overwrite", action="store_true", help="replace FILE if it exists")
+    p.set_defaults(func=cmd_tide_plot)
+
+    cl = sub.add_parser("centreline", help="fit a centreline to survey tracks",
+                        description="Centreline tools; see README, 'Centreline and chainage'.")
+    csub = cl.add_subparsers(dest="centreline_command", metavar="CENTRELINE_COMMAND")
+    cl.set_defaults(func=lambda a: (cl.print_help(), 1)[1])
+    p = csub.add_parser(
+        "fit", help="fit a centreline to one or more survey tracks", formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Fit a river centreline to survey tracks (passes up and down, round trips, stops, turns and short "
+                    "detours are fine): the line midway between the passes, smoothed, simplified within --tolerance. "
+                    "Prints how far each pass is from the line. Chainage 0 is where the first long pass started, "
+                    "unless --mouth or --reverse.",
+        epilog="examples:\n"
+               "  riverdepth centreline fit raw/gnss_port.pos -o centreline.gpkg --mouth=-0.93,117.52\n"
+               "  riverdepth centreline fit day1.pos day2.nmea track.csv -o centreline.csv --smooth 500")
+    p.add_argument("tracks", nargs="+", metavar="TRACK",
+                   help="RTKLIB .pos, NMEA log (GGA), CSV of lat/lon [time], or GeoPackage/GeoJSON of points")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help="centreline file: .gpkg (with km posts), .geojson or .csv")
+    p.add_argument("--spacing", type=float, default=50.0, metavar="M", help="chainage bin for averaging the passes (default 50)")
+    p.add_argument("--smooth", type=float, default=1000.0, metavar="M",
+                   help="smoothing window along the river (default 1000; about 2× the river width, less than its bends)")
+    p.add_argument("--tolerance", type=float, default=0.05, metavar="M",
+                   help="convergence and simplification tolerance (default 0.05)")
+    p.add_argument("--stations", type=float, default=1000.0, metavar="M", help="km-post interval in the GeoPackage (default 1000)")
+    p.add_argument("--json", action="store_true", help="print the fit report as JSON")
+    p.add_argument("--overwrite", action="store_true", help="replace FILE if it exists")
+    _line_options(p)
+    _common(p)
+    p.set_defaults(func=cmd_centreline_fit)
+
+    p = sub.add_parser(
+        "chainage", help="chainage and offset of points on a centreline", formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Read points (CSV with lat,lon or x,y columns) and write them with chainage_m, offset_m (positive to "
+                    "the left bank facing upstream) and beyond (past the ends of the line or --max-offset) added.",
+        epilog="examples:\n"
+               "  riverdepth chainage centreline.csv --points gauges.csv\n"
+               "  riverdepth chainage centreline.gpkg --points soundings.csv --track -o soundings_chainage.csv")
+    p.add_argument("centreline", metavar="CENTRELINE", help="centreline: CSV of lat/lon, GeoPackage, GeoJSON or Shapefile")
+    p.add_argument("--points", required=True, metavar="CSV", help="points: lat/lon (WGS 84) or x/y columns")
+    p.add_argument("-o", "--output", metavar="CSV", help="write here (default: standard output)")
+    p.add_argument("--layer", help="layer of the centreline file")
+    p.add_argument("--xy-crs", metavar="CRS", help="CRS of x/y columns (default: the centreline's working CRS)")
+    p.add_argument("--max-offset", type=float, metavar="M", help="flag points farther than this from the line as beyond")
+    p.add_argument("--track", action="store_true",
+                   help="the points are one track (time column, else row order): no jumps between meander limbs")
+    p.add_argument("--overwrite", action="store_true", help="replace the output if it exists")
+    _line_options(p)
+    _common(p)
+    p.set_defaults(func=cmd_chainage)
     return parser
 
 

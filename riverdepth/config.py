@@ -20,27 +20,39 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
     "survey": {"name": (_STR, "survey"), "crs": (_STR, "auto"), "date": (_STR, None)},
     "gnss": {
         "port_pos": (_PATH, None), "starboard_pos": (_PATH, None), "nmea": (_PATH, None),
-        "latency_s": (_FLOAT, 0.0), "max_gap_s": (_FLOAT, 3.0),
+        "latency_s": (_FLOAT, 0.0), "max_gap_s": (_FLOAT, 3.0), "dead_reckoning_s": (_FLOAT, 10.0),
+        "min_satellites": (_INT, 5), "max_sdu_m": (_FLOAT, 0.10), "max_sdh_m": (_FLOAT, 0.10), "max_hdop": (_FLOAT, 4.0),
     },
-    "sounder": {"log": (_PATH, REQUIRED), "latency_s": (_FLOAT, 0.0), "sentence": (_STR, "auto")},
+    "sounder": {"log": (_PATH, REQUIRED), "latency_s": (_FLOAT, 0.0), "sentence": (_STR, "auto"),
+                "beam_half_angle_deg": (_FLOAT, 4.0), "nominal_sound_speed_ms": (_FLOAT, None),
+                "sound_speed_ms": (_FLOAT, None), "water_temperature_c": (_FLOAT, None), "salinity_psu": (_FLOAT, None)},
     "vessel": {
         "port_antenna": (_VEC3, (0.0, 0.0, 0.0)), "starboard_antenna": (_VEC3, None),
         "transducer": (_VEC3, REQUIRED), "waterline_z": (_FLOAT, 0.0),
         "squat_coefficient": (_FLOAT, 0.0), "pitch_deg": (_FLOAT, 0.0),
     },
     "centreline": {"file": (_PATH, None), "layer": (_STR, None), "reverse": ("boolean", False),
-                   "fit_spacing_m": (_FLOAT, 50.0)},
+                   "fit_spacing_m": (_FLOAT, 50.0), "fit_smooth_m": (_FLOAT, 1000.0), "mouth": (_STR, None),
+                   "distance": (_STR, "grid"), "height_m": (_FLOAT, None)},
     "tide": {"tables": (_PATH, None), "beyond_gauges": (_STR, "hold"), "constant_level_m": (_FLOAT, None),
              "mode": (_STR, "tables"), "separation_model": (_PATH, None)},
     "qc": {
         "min_depth_m": (_FLOAT, 0.3), "max_depth_m": (_FLOAT, 100.0), "stop_speed_ms": (_FLOAT, 0.5),
         "multiple_echo_window_s": (_FLOAT, 20.0), "multiple_echo_tolerance": (_FLOAT, 0.15),
         "max_offset_m": (_FLOAT, 2000.0), "profile_bin_m": (_FLOAT, 100.0), "cd_bin_m": (_FLOAT, 500.0),
+        "max_speed_ms": (_FLOAT, 6.0), "max_tilt_deg": (_FLOAT, 10.0),
+        "spike_window_s": (_FLOAT, 10.0), "spike_n_mad": (_FLOAT, 5.0), "spike_min_m": (_FLOAT, 0.3),
+        "latency_uncertainty_s": (_FLOAT, 0.05), "steep_slope_limit_m": (_FLOAT, 0.10),
+        "estimate_latency": ("boolean", True),
     },
     "truth": {"dir": (_PATH, None)},
+    "products": {"cell_m": (_FLOAT, 10.0), "anisotropy": (_FLOAT, 3.0), "corridor_across_m": (_FLOAT, 20.0),
+                 "corridor_along_m": (_FLOAT, 200.0), "grid_extent": (_STR, "band"),
+                 "contour_interval_m": (_FLOAT, 1.0), "cross_sections_m": ("list of numbers", None),
+                 "landmarks": (_PATH, None), "river_polygon": (_PATH, None), "station_interval_m": (_FLOAT, 1000.0)},
 }
 _REQUIRED_SECTIONS = ("sounder", "vessel")
-_CHOICES = {("tide", "beyond_gauges"): ("hold", "refuse"), ("tide", "mode"): ("tables", "gnss"), ("sounder", "sentence"): ("auto", "DPT", "DBT", "DBS")}
+_CHOICES = {("products", "grid_extent"): ("band", "corridor"), ("centreline", "distance"): ("grid", "ground"), ("tide", "beyond_gauges"): ("hold", "refuse"), ("tide", "mode"): ("tables", "gnss"), ("sounder", "sentence"): ("auto", "DPT", "DBT", "DBS")}
 
 
 @dataclass
@@ -73,6 +85,14 @@ def _coerce(kind: str, value: Any, where: str, base: Path):
         if not isinstance(value, str):
             raise ConfigError(f"{where} = {value!r}: expected a string")
         return value
+    if kind == _INT:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{where} = {value!r}: expected a whole number")
+        return value
+    if kind == "list of numbers":
+        if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value):
+            raise ConfigError(f"{where} = {value!r}: expected a list of numbers, e.g. [5000, 12500]")
+        return [float(v) for v in value]
     if kind == "boolean":
         if not isinstance(value, bool):
             raise ConfigError(f"{where} = {value!r}: expected true or false")
@@ -149,6 +169,12 @@ def load_config(path) -> SurveyConfig:
         for key, value in keys.items():
             if SCHEMA[section][key][0] == _PATH and value is not None and not value.exists():
                 raise InputFileError(f"{path}: {section}.{key}: {value} does not exist")
+    snd = sections["sounder"]
+    if snd["water_temperature_c"] is not None and snd["sound_speed_ms"] is not None:
+        raise ConfigError(f"{path}: give sounder.sound_speed_ms or sounder.water_temperature_c (+ salinity_psu), not both")
+    if (snd["sound_speed_ms"] is not None or snd["water_temperature_c"] is not None) and snd["nominal_sound_speed_ms"] is None:
+        raise ConfigError(f"{path}: a sound-speed correction needs sounder.nominal_sound_speed_ms (the speed set in "
+                          "the echo sounder, often 1500 m/s)")
     t = sections["tide"]
     if t["mode"] == "gnss" and t["separation_model"] is None:
         raise ConfigError(f"{path}: tide.mode = 'gnss' needs tide.separation_model (a cd_separation.csv written by "

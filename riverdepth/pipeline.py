@@ -15,19 +15,18 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import motion, qc, timebase
+from . import calibrate, motion, qc, timebase
 from .centreline import Centreline
 from .config import SurveyConfig, load_config
-from .errors import CentrelineError, ConfigError, InputFormatError, TideError
+from .errors import CentrelineError, ConfigError, InputFormatError, RiverdepthError, TideError
 from .geodesy import Projector, resolve_crs
 from .io.nmea import read_nmea
 from .io.ppk import read_pos
-from .io.tides import Gauge, read_tide_tables
 from .profile import bin_by_chainage, pass_agreement
 from .qc import Flag
 from .reduce import reduce_soundings, transducer_draft
 from .separation import SeparationModel, build_separation, read_separation
-from .tide import RiverTide, TideFlag
+from .tide import GaugeSource, RiverTide, TideFlag, read_gauge_sources
 
 __all__ = ["process", "SurveyResult", "position_epochs"]
 
@@ -44,7 +43,7 @@ class SurveyResult:
     epochs: pd.DataFrame             # GNSS epochs: reference point, attitude, speed, pass
     centreline: Centreline
     centreline_source: str
-    gauges: list[Gauge]
+    gauges: list[GaugeSource]
     tide: RiverTide | None
     profile: pd.DataFrame            # depth below CD per pass and chainage bin
     cd_profile: pd.DataFrame         # CD ellipsoidal height per pass and chainage bin
@@ -97,12 +96,14 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
     if kind not in available:
         raise ConfigError(f"{cfg.path}: sounder.sentence = {kind!r} but {s['log']} has only {', '.join(available)}")
     d = nm.depths[kind]
+    time, suspect, clock_events = timebase.repair_clock(timebase.apply_latency(d.time, s["latency_s"]))
     pings = pd.DataFrame({
         "ping": np.arange(len(d)),
-        "time": timebase.apply_latency(d.time, s["latency_s"]),
+        "time": time,
         "line": d.line,
         "time_source": d.time_source,
         "depth_raw_m": np.asarray(d.depth_m, float),
+        "time_flags": np.where(suspect, int(Flag.TIME_SUSPECT), 0),
     })
     accounting = {
         "file": str(s["log"]),
@@ -119,13 +120,21 @@ def load_pings(cfg: SurveyConfig) -> tuple[pd.DataFrame, dict]:
         "other_depth_sentences_not_used": {k: n for k, n in per_type.items() if n and k != kind},
         "logger_lines": int(nm.logger_lines),
         "anomalies": nm.anomalies[:50],
+        "anomaly_counts": dict(nm.anomaly_counts),
+        "clock_events": clock_events,
     }
     return pings, accounting
 
 
 def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
-    """Antenna solutions (UTC, latency applied) keyed 'port'/'starboard', from .pos files or the NMEA GGA log."""
+    """Antenna solutions (UTC, latency applied) keyed 'port'/'starboard', from .pos files or the NMEA GGA log.
+
+    Each antenna carries its epoch quality flags (:func:`qc.gnss_quality`): RTKLIB Q codes for .pos files,
+    GGA fix quality for NMEA.
+    """
     g = cfg["gnss"]
+    limits = {"min_sats": g["min_satellites"], "max_sdu_m": g["max_sdu_m"], "max_sdh_m": g["max_sdh_m"],
+              "max_hdop": g["max_hdop"]}
     antennas, accounting = {}, {}
     for name, key in (("port", "port_pos"), ("starboard", "starboard_pos")):
         if g[key] is None:
@@ -135,30 +144,44 @@ def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
             first = f"; first bad line {sol.malformed[0][0]}: {sol.malformed[0][1]}" if sol.malformed else ""
             raise InputFormatError(f"{g[key]}: gnss.{key} has no usable epochs ({len(sol)} epochs, "
                                    f"{sol.malformed_count} malformed lines{first}); expected an RTKLIB llh .pos file")
-        antennas[name] = {
-            "time": timebase.apply_latency(sol.time, g["latency_s"]), "lat": sol.lat, "lon": sol.lon,
-            "height": sol.height, "q": sol.q, "sdu": sol.sdu,
-        }
+        flags = qc.gnss_quality(sol.q, sol.ns, sol.sdu, sdn=sol.sdn, sde=sol.sde, system="rtklib", **limits)
+        antennas[name] = {"time": timebase.apply_latency(sol.time, g["latency_s"]), "lat": sol.lat, "lon": sol.lon,
+                          "height": sol.height, "flags": flags}
         accounting[name] = {"file": str(g[key]), "epochs": int(len(sol.time)), "time_system": sol.time_system,
                             "q_counts": {int(k): int(v) for k, v in zip(*np.unique(sol.q, return_counts=True))},
-                            "malformed_lines": int(sol.malformed_count), "lines_reconcile": bool(sol.reconcile())}
+                            "malformed_lines": int(sol.malformed_count),
+                            "malformed_first": [{"line": ln, "reason": why} for ln, why, _ in sol.malformed[:20]],
+                            "lines_reconcile": bool(sol.reconcile())}
     if not antennas:
         nm = read_nmea(g["nmea"], date=cfg["survey"]["date"])
         f = nm.fixes
+        flags = qc.gnss_quality(f.quality, f.n_sats, None, hdop=f.hdop, system="gga", **limits)
         antennas["port"] = {"time": timebase.apply_latency(f.time, g["latency_s"]), "lat": f.lat, "lon": f.lon,
-                            "height": f.alt_msl + f.geoid_sep, "q": f.quality, "sdu": np.full(len(f.lat), np.nan)}
-        accounting["port"] = {"file": str(g["nmea"]), "epochs": int(len(f.lat)), "time_system": "UTC (NMEA)"}
+                            "height": f.alt_msl + f.geoid_sep, "flags": flags}
+        accounting["port"] = {"file": str(g["nmea"]), "epochs": int(len(f.lat)), "time_system": "UTC (NMEA)",
+                              "fix_quality_counts": {int(k): int(v) for k, v in zip(*np.unique(f.quality, return_counts=True))},
+                              "lines_reconcile": bool(nm.reconcile())}
     return antennas, accounting
 
 
+#: Epoch flags under which antenna heights are too poor for roll (metre-level noise between the antennas).
+_POOR_HEIGHT = Flag.GNSS_FLOAT | Flag.GNSS_DGPS | Flag.GNSS_SINGLE | Flag.GNSS_STD
+_POOR_POSITION = Flag.GNSS_DGPS | Flag.GNSS_SINGLE
+
+
 def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> pd.DataFrame:
-    """Reference point, heading, roll, heave and speed at each GNSS epoch (1 Hz), in the projected CRS."""
+    """Reference point, heading, roll, heave, speed and quality flags at each GNSS epoch, in the projected CRS.
+
+    Where the solution is poor the baseline is not trusted: roll is taken as 0 where heights are poor, and
+    course over ground stands in for heading where positions are poor; heave is taken only from good heights.
+    """
     v = cfg["vessel"]
-    enu = {}
+    enu, eflags = {}, {}
     for name, a in antennas.items():
         order, _ = timebase.sort_unique(a["time"])
         x, y = projector.forward(a["lon"][order], a["lat"][order])
         enu[name] = (np.asarray(a["time"])[order], np.column_stack([x, y, np.asarray(a["height"], float)[order]]))
+        eflags[name] = np.asarray(a["flags"], np.int64)[order]
     t_p, p = enu["port"]
     pitch = v["pitch_deg"]
     if "starboard" in enu:
@@ -166,23 +189,33 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
         common, ip, is_ = np.intersect1d(t_p.astype(np.int64), t_s.astype(np.int64), return_indices=True)
         t = common.astype("datetime64[ns]")
         p, s = p[ip], s[is_]
+        flags = eflags["port"][ip] | eflags["starboard"][is_]
         heading, roll = motion.attitude_from_antennas(p, s, v["port_antenna"], v["starboard_antenna"])
-        rp = 0.5 * ((p - motion.vessel_to_enu(v["port_antenna"], heading, pitch, roll))
-                    + (s - motion.vessel_to_enu(v["starboard_antenna"], heading, pitch, roll)))
     else:
-        t = t_p
-        ts = timebase.seconds_since(t, t[0])
-        # course over ground stands in for heading; where the boat is too slow for a course, keep the last one
-        heading = pd.Series(motion.heading_from_track(ts, p[:, 0], p[:, 1])).ffill().bfill().fillna(0.0).to_numpy()
-        roll = np.zeros(len(t))
-        rp = p - motion.vessel_to_enu(v["port_antenna"], np.nan_to_num(heading), pitch, roll)
+        t, flags = t_p, eflags["port"]
+        heading, roll = np.full(len(t), np.nan), np.zeros(len(t))
     if len(t) < 2:
         raise InputFormatError("fewer than 2 GNSS epochs with positions: cannot position the survey")
     ts = timebase.seconds_since(t, t[0])
+    poor_h, poor_p = (flags & _POOR_HEIGHT) != 0, (flags & _POOR_POSITION) != 0
+    roll = np.where(poor_h, 0.0, roll)
+    if "starboard" in enu:
+        mid = 0.5 * (p + s)
+    else:
+        mid = p
+    course = motion.heading_from_track(ts, mid[:, 0], mid[:, 1])
+    heading = np.where(poor_p | ~np.isfinite(heading), course, heading)
+    # where the boat is too slow for a course, keep the last heading
+    heading = pd.Series(heading).ffill().bfill().fillna(0.0).to_numpy()
+    rp = p - motion.vessel_to_enu(v["port_antenna"], heading, pitch, roll)
+    if "starboard" in enu:
+        rp = 0.5 * (rp + s - motion.vessel_to_enu(v["starboard_antenna"], heading, pitch, roll))
+    good_height = np.where(poor_h, np.nan, rp[:, 2])
     return pd.DataFrame({
         "time": t, "x": rp[:, 0], "y": rp[:, 1], "height": rp[:, 2], "heading_deg": heading, "roll_deg": roll,
-        "heave_m": motion.heave_from_height(ts, rp[:, 2]),
+        "heave_m": motion.heave_from_height(ts, good_height),
         "speed_ms": motion.speed_over_ground(ts, rp[:, 0], rp[:, 1]),
+        "course_deg": course, "gnss_flags": flags,
     })
 
 
@@ -201,6 +234,19 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap, method="cubic")
     rp_x, rp_y, roll, speed = hor.T
     rp_h, heave = vert.T
+    gnss_flags = qc.flags_at(t_src, epochs.gnss_flags.to_numpy(), t_q)
+    # short gaps beyond max_gap_s: carried forward from the last epoch's speed and course, flagged
+    bridge = ~(ok & ok_h) & ~np.isnat(t_q)
+    if cfg["gnss"]["dead_reckoning_s"] > max_gap and bridge.any():
+        dx, dy, ok_dr = calibrate.dead_reckon(t_src, epochs.x.to_numpy(), epochs.y.to_numpy(), epochs.speed_ms.to_numpy(),
+                                              epochs.course_deg.to_numpy(), t_q[bridge], cfg["gnss"]["dead_reckoning_s"])
+        idx = np.flatnonzero(bridge)[ok_dr]
+        rp_x[idx], rp_y[idx] = dx[ok_dr], dy[ok_dr]
+        k = np.clip(np.searchsorted(t_src, t_q[idx], "right") - 1, 0, len(t_src) - 1)
+        heading[idx], roll[idx], speed[idx] = epochs.heading_deg.to_numpy()[k], 0.0, epochs.speed_ms.to_numpy()[k]
+        rp_h[idx], heave[idx] = np.nan, np.nan
+        ok[idx], ok_h[idx] = True, True
+        gnss_flags[idx] |= Flag.DEAD_RECKONED
     lever = motion.vessel_to_enu(v["transducer"], np.nan_to_num(heading), v["pitch_deg"], np.nan_to_num(roll))
     out = pings.copy()
     out["x"], out["y"] = rp_x + lever[:, 0], rp_y + lever[:, 1]
@@ -210,33 +256,62 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     out["transducer_draft_m"] = transducer_draft(lever[:, 2], np.nan_to_num(heave), out["squat_m"].to_numpy(),
                                                  v["waterline_z"])
     out["positioned"] = ok & ok_h
+    out["gnss_flags"] = np.where(out["positioned"], gnss_flags, 0)
     return out
 
 
-def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame, gauges: list[Gauge],
+def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame, gauges: list[GaugeSource],
                     projector: Projector) -> tuple[Centreline, str]:
-    """The configured centreline, or one fitted from the track and turned mouth-first by the tide."""
+    """The configured centreline, or one fitted from the track, with chainage 0 at the mouth.
+
+    Orientation: ``centreline.mouth`` ("lat,lon": chainage 0 at the end nearer it), else
+    ``centreline.reverse``, else the file's direction (checked against the tide lag: a warning if the tide
+    reaches the far end first) or, for a fitted line, the tide lag. Chainage in ``centreline.distance``
+    metres (ground: at ``centreline.height_m``, default the median GNSS height of the waterline).
+    """
+    from .centreline import parse_lat_lon
+
     c = cfg["centreline"]
+    kw = {"distance": c["distance"]}
+    if c["distance"] == "ground":
+        kw["height_m"] = c["height_m"] if c["height_m"] is not None else float(np.nanmedian(epochs.height.to_numpy()))
+    mouth = None
+    if c["mouth"] is not None:
+        mouth = projector.forward(*parse_lat_lon(c["mouth"], f"{cfg.path}: centreline.mouth"))
     if c["file"] is not None:
-        return Centreline.read(c["file"], crs, layer=c["layer"], reverse=c["reverse"]), str(c["file"])
+        line = Centreline.read(c["file"], crs, layer=c["layer"], reverse=c["reverse"], **kw)
+        source = str(c["file"])
+        if mouth is not None:
+            line = line.oriented(float(mouth[0]), float(mouth[1]))
+            source += " (chainage 0 at centreline.mouth)"
+        elif len(gauges) >= 2 and orient_by_tide(line, gauges, projector)[1]:
+            log.warning("%s: the tide reaches the far end of the centreline first — is it drawn from the mouth "
+                        "upstream? (set centreline.reverse = true or centreline.mouth)", c["file"])
+            source += " (warning: the tide lag suggests the far end is the mouth)"
+        return line, f"{source}; {line.distance_note()}"
     try:
-        line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"])
+        line = Centreline.fit(epochs.x.to_numpy(), epochs.y.to_numpy(), crs, spacing=c["fit_spacing_m"],
+                              smooth_m=c["fit_smooth_m"], **kw)
     except CentrelineError as exc:
         raise CentrelineError(f"{cfg.path}: no centreline.file given and none can be fitted from the track "
                               f"({exc}); set centreline.file to a CSV of latitude_deg,longitude_deg from the "
                               "mouth upstream (or a GeoPackage/GeoJSON line)") from None
-    if c["reverse"]:
-        return line.reversed(), "fitted from the track (reversed by centreline.reverse)"
-    line, flipped = orient_by_tide(line, gauges, projector)
-    return line, "fitted from the track" + (" (turned mouth-first by the tide lag)" if flipped else "")
+    if mouth is not None:
+        line, how = line.oriented(float(mouth[0]), float(mouth[1])), " (chainage 0 at centreline.mouth)"
+    elif c["reverse"]:
+        line, how = line.reversed(), " (reversed by centreline.reverse)"
+    else:
+        line, flipped = orient_by_tide(line, gauges, projector)
+        how = " (turned mouth-first by the tide lag)" if flipped else ""
+    return line, f"fitted from the track{how}; {line.distance_note()}"
 
 
-def read_gauges(cfg: SurveyConfig) -> list[Gauge]:
-    """Tide gauges of the configured tables ([] for a constant level)."""
-    return read_tide_tables(cfg["tide"]["tables"]) if cfg["tide"]["tables"] is not None else []
+def read_gauges(cfg: SurveyConfig) -> list[GaugeSource]:
+    """Tide gauges of the configured tide-table directory, any source kind per gauge ([] for a constant level)."""
+    return read_gauge_sources(cfg["tide"]["tables"]) if cfg["tide"]["tables"] is not None else []
 
 
-def orient_by_tide(centreline: Centreline, gauges: list[Gauge], projector: Projector) -> tuple[Centreline, bool]:
+def orient_by_tide(centreline: Centreline, gauges: list[GaugeSource], projector: Projector) -> tuple[Centreline, bool]:
     """Reverse a fitted centreline if the tide reaches its far end first (chainage 0 must be the mouth).
 
     The tide travels upstream: high water comes later at the upstream gauge. Compares the two gauges
@@ -259,8 +334,8 @@ def orient_by_tide(centreline: Centreline, gauges: list[Gauge], projector: Proje
     return centreline, False
 
 
-def place_gauges(gauges: list[Gauge], centreline: Centreline, projector: Projector, *,
-                 max_beyond_m: float = 2000.0, max_offset_m: float = 2000.0) -> tuple[list[Gauge], list[dict]]:
+def place_gauges(gauges: list[GaugeSource], centreline: Centreline, projector: Projector, *,
+                 max_beyond_m: float = 2000.0, max_offset_m: float = 2000.0) -> tuple[list[GaugeSource], list[dict]]:
     """Chainage of each gauge (from gauges.csv, else its position projected onto the centreline).
 
     A gauge up to ``max_beyond_m`` past an end gets the chainage of the line extended straight; one farther
@@ -335,19 +410,72 @@ def _round(x, nd: int = 4):
     return None if x is None or not np.isfinite(x) else round(float(x), nd)
 
 
-def apply_qc(cfg: SurveyConfig, sound: pd.DataFrame, chainage_beyond: np.ndarray) -> np.ndarray:
-    """Integer flags per ping from every filter (before tide)."""
-    q, v = cfg["qc"], cfg["vessel"]
+def corrected_depth(cfg: SurveyConfig, sound: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+    """Depth below the transducer corrected for sound speed and beam tilt, and the tilt flags."""
+    snd, q = cfg["sounder"], cfg["qc"]
     depth = sound.depth_raw_m.to_numpy()
-    flags = qc.depth_gate(depth, q["min_depth_m"], q["max_depth_m"])
-    flags[np.isnat(sound.time.to_numpy())] |= Flag.NO_TIME
+    if snd["nominal_sound_speed_ms"] is not None:
+        actual = snd["sound_speed_ms"]
+        if actual is None and snd["water_temperature_c"] is not None:
+            actual = float(calibrate.sound_speed(snd["water_temperature_c"], snd["salinity_psu"] or 0.0))
+        if actual is not None:
+            depth = calibrate.correct_sound_speed(depth, snd["nominal_sound_speed_ms"], actual)
+    factor, tilt_flags = qc.tilt(sound.roll_deg.to_numpy(), cfg["vessel"]["pitch_deg"], snd["beam_half_angle_deg"],
+                                 q["max_tilt_deg"])
+    return depth * factor, tilt_flags
+
+
+def latency_check(cfg: SurveyConfig, sound: pd.DataFrame, flags, rejecting: int) -> dict:
+    """Sounder latency as the data see it (heave in depths vs GNSS heights, or passes over slopes).
+
+    Reported, not applied: the configured ``sounder.latency_s`` stays in force; a clear disagreement is
+    logged as a warning with the value to configure.
+    """
+    usable = (flags & (rejecting | qc.HEIGHT_REJECTING | Flag.TIME_SUSPECT | Flag.STOPPED)) == 0
+    if usable.sum() < 1000:
+        return {"estimated": False, "reason": f"only {int(usable.sum())} usable soundings with good heights"}
+    try:
+        est = calibrate.estimate_latency(sound.time.to_numpy(), sound.depth_m.to_numpy(),
+                                         sound.transducer_height_m.to_numpy(), usable=usable,
+                                         chainage=sound.chainage_m.to_numpy(), offset=sound.offset_m.to_numpy(),
+                                         passes=sound["pass"].to_numpy())
+    except RiverdepthError as exc:
+        return {"estimated": False, "reason": str(exc)}
+    configured = cfg["sounder"]["latency_s"]
+    out = {"estimated": True, "configured_s": configured, "estimated_s": round(configured + est.offset_s, 4),
+           **est.as_dict()}
+    if abs(est.offset_s) > max(3 * est.uncertainty_s, 0.05) and not est.at_edge:
+        log.warning("the data suggest a sounder latency of %.3f ± %.3f s (configured %.3f s): check sounder.latency_s",
+                    configured + est.offset_s, est.uncertainty_s, configured)
+    return out
+
+
+def rejecting_flags(ppk: bool) -> int:
+    """Flags that keep a sounding out of the products; among PPK solutions a single-point fix is metres off."""
+    return int(qc.REJECTING | (Flag.GNSS_SINGLE if ppk else 0))
+
+
+def apply_qc(cfg: SurveyConfig, sound: pd.DataFrame, chainage_beyond: np.ndarray, time_flags: np.ndarray) -> np.ndarray:
+    """Integer flags per ping from every filter (before tide); ``sound.depth_m`` is the corrected depth."""
+    q, v = cfg["qc"], cfg["vessel"]
+    time = sound.time.to_numpy()
+    depth = sound.depth_m.to_numpy()
+    flags = qc.depth_gate(depth, q["min_depth_m"], q["max_depth_m"]) | time_flags
+    flags[np.isnat(time)] |= Flag.NO_TIME
     draft = v["transducer"][2] - v["waterline_z"]
-    usable = flags == 0
-    echo = qc.multiple_echoes(sound.time.to_numpy(), depth, usable, draft=draft,
+    echo = qc.multiple_echoes(time, depth, flags == 0, draft=draft,
                               window_s=q["multiple_echo_window_s"], tolerance=q["multiple_echo_tolerance"])
     flags[echo] |= Flag.MULTIPLE_ECHO
+    heave_free = depth - np.nan_to_num(sound.heave_m.to_numpy())
+    usable = (flags & qc.REJECTING) == 0
+    flags[qc.spikes(time, heave_free, usable, window_s=q["spike_window_s"], n_mad=q["spike_n_mad"],
+                    min_abs_m=q["spike_min_m"])] |= Flag.SPIKE
+    usable = (flags & qc.REJECTING) == 0
+    flags[qc.steep_slope(time, heave_free, usable, latency_uncertainty_s=q["latency_uncertainty_s"],
+                         limit_m=q["steep_slope_limit_m"])] |= Flag.STEEP_SLOPE
     flags[~sound.positioned.to_numpy()] |= Flag.NO_POSITION
-    flags[qc.stops(np.nan_to_num(sound.speed_ms.to_numpy(), nan=np.inf), q["stop_speed_ms"])] |= Flag.STOPPED
+    flags |= sound.gnss_flags.to_numpy()
+    flags |= qc.speed_limits(sound.speed_ms.to_numpy(), q["stop_speed_ms"], q["max_speed_ms"])
     flags[chainage_beyond] |= Flag.BEYOND_CENTRELINE
     return flags
 
@@ -382,7 +510,9 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     stage("centreline")
     all_gauges = read_gauges(cfg)
     centreline, cl_source = load_centreline(cfg, crs, epochs, all_gauges, projector)
-    s, n, beyond = centreline.locate(sound.x.to_numpy(), sound.y.to_numpy(), max_offset=cfg["qc"]["max_offset_m"])
+    # in time order, so that a sounding near a tight meander's neck stays on the limb the boat is on
+    s, n, beyond = centreline.locate(sound.x.to_numpy(), sound.y.to_numpy(), max_offset=cfg["qc"]["max_offset_m"],
+                                     time=sound.time.to_numpy())
     sound["chainage_m"], sound["offset_m"] = s, n
     located = sound.positioned.to_numpy()
     if located.any() and beyond[located].mean() > 0.5:
@@ -390,11 +520,14 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
                               f"the soundings lie beyond its ends or more than qc.max_offset_m = "
                               f"{cfg['qc']['max_offset_m']:.0f} m from it; check the file and its CRS, or omit "
                               "centreline.file to fit one from the track")
-    es, _, _ = centreline.locate(epochs.x.to_numpy(), epochs.y.to_numpy())
+    es, _, _ = centreline.locate(epochs.x.to_numpy(), epochs.y.to_numpy(), time=epochs.time.to_numpy())
     epochs["chainage_m"] = es
 
     stage("QC")
-    flags = apply_qc(cfg, sound, beyond)
+    ppk = cfg["gnss"]["port_pos"] is not None
+    rejecting = rejecting_flags(ppk)
+    sound["depth_m"], tilt_flags = corrected_depth(cfg, sound)
+    flags = apply_qc(cfg, sound, beyond, sound.time_flags.to_numpy() | tilt_flags)
     t0 = epochs.time.iloc[0]
     moving = ~qc.stops(np.nan_to_num(epochs.speed_ms.to_numpy()), cfg["qc"]["stop_speed_ms"])
     epoch_pass, directions = qc.split_passes(timebase.seconds_since(epochs.time, t0), es, moving)
@@ -433,17 +566,17 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     sound["tide_m"], sound["tide_uncertainty_m"] = level, tide_sigma
 
     stage("reduce")
-    red = reduce_soundings(sound.depth_raw_m.to_numpy(), sound.transducer_height_m.to_numpy(),
+    red = reduce_soundings(sound.depth_m.to_numpy(), sound.transducer_height_m.to_numpy(),
                            sound.transducer_draft_m.to_numpy(), level)
     for key, val in red.items():
         sound[key] = val
     sound["depth_cd_m"] = np.where(flags & (Flag.NO_DEPTH | Flag.NO_POSITION), np.nan, sound.depth_cd_m)
     sound["qc_flags"] = flags
     sound["qc_flag_names"] = qc.flag_names(flags)
-    good = (flags & qc.REJECTING) == 0
+    good = (flags & rejecting) == 0
     bin_m = cfg["qc"]["profile_bin_m"]
     profile = bin_by_chainage(s[good], red["depth_cd_m"][good], sound.pass_name.to_numpy()[good], bin_m, name="depth_cd_m")
-    cd_ok = good & ((flags & Flag.STOPPED) == 0)
+    cd_ok = good & ((flags & (Flag.STOPPED | qc.HEIGHT_REJECTING)) == 0)
     cd_profile = bin_by_chainage(s[cd_ok], red["cd_height_m"][cd_ok], sound.pass_name.to_numpy()[cd_ok],
                                  cfg["qc"]["cd_bin_m"], name="cd_height_m")
     separation = None
@@ -455,7 +588,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
                   "tide_tables": str(cfg["tide"]["tables"]), "time_span": f"{np.nanmin(times)} / {np.nanmax(times)}"})
 
     stage("truth")
-    summary = _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges,
+    summary = _summary(cfg, sound, epochs, flags, rejecting, sounder_acc, gnss_acc, centreline, cl_source, gauges,
                        directions, cd_profile, crs)
     summary["gauges_left_out"] = gauges_left_out
     summary["tide"] = {"mode": cfg["tide"]["mode"],
@@ -466,10 +599,12 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
                                          "max": _round(np.nanmax(tide_sigma[good])) if good.any() else None}}
     if from_tables is not None and from_gnss is not None:
         summary["reduction_comparison"] = compare_reductions(from_tables, from_gnss, s, good)
+    if cfg["qc"]["estimate_latency"]:
+        summary["sounder_latency"] = latency_check(cfg, sound, flags, rejecting)
     if cfg["truth"]["dir"] is not None:
         from .truth import compare_with_truth
 
-        summary["truth"] = compare_with_truth(cfg["truth"]["dir"], sound, flags, directions, centreline)
+        summary["truth"] = compare_with_truth(cfg["truth"]["dir"], sound, flags, directions, rejecting)
 
     result = SurveyResult(cfg, crs, sound, epochs, centreline, cl_source, gauges, tide, profile, cd_profile, summary,
                           separation)
@@ -486,13 +621,13 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     return result
 
 
-def _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_source, gauges, directions,
+def _summary(cfg, sound, epochs, flags, rejecting, sounder_acc, gnss_acc, centreline, cl_source, gauges, directions,
              cd_profile, crs) -> dict:
     t = sound.time.to_numpy()
     per_flag = {f.name: int(((flags & f) != 0).sum()) for f in Flag}
     positioned = sound.positioned.to_numpy()
     in_layer, rejected = int(positioned.sum()), int((~positioned).sum())
-    usable = int(((flags & qc.REJECTING) == 0).sum())
+    usable = int(((flags & rejecting) == 0).sum())
     passes = {}
     for p, name in directions.items():
         sel = sound["pass"].to_numpy() == p
@@ -525,7 +660,8 @@ def _summary(cfg, sound, epochs, flags, sounder_acc, gnss_acc, centreline, cl_so
                                and in_layer + rejected == len(sound) and per_flag["NO_POSITION"] == rejected),
         },
         "passes": passes,
-        "centreline": {"source": cl_source, "length_m": round(float(centreline.length), 1)},
+        "centreline": {"source": cl_source, "length_m": round(float(centreline.length), 1), **centreline.describe(),
+                       **({"fit": centreline.fit_report} if hasattr(centreline, "fit_report") else {})},
         "gauges": [{"name": g.name, "chainage_m": round(g.chainage_m, 1), "events": int(len(g.times))} for g in gauges],
         "cd_height_pass_agreement": agreement,
     }

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["apply_latency", "seconds_since", "sort_unique", "interp_at", "interp_angle_deg"]
+__all__ = ["apply_latency", "seconds_since", "sort_unique", "interp_at", "interp_angle_deg", "repair_clock"]
 
 _NS = np.timedelta64(1, "ns")
 
@@ -89,3 +89,42 @@ def interp_angle_deg(t_src, deg, t_query, max_gap_s: float, *, method: str = "li
     cs, ok = interp_at(t_src, np.column_stack([np.cos(rad), np.sin(rad)]), t_query, max_gap_s, method=method)
     deg = np.degrees(np.arctan2(cs[:, 1], cs[:, 0])) % 360.0
     return np.where(deg >= 360.0, 0.0, deg), ok  # -1e-17 % 360 rounds to 360.0
+
+
+def repair_clock(t, *, min_step_s: float = 0.5):
+    """Undo backward steps of a logger clock in a record stream that runs forward at a steady rate.
+
+    A step back by more than ``min_step_s`` (a PC clock corrected by NTP, say) is taken out of every later
+    time, assuming the records kept their usual spacing across it. Smaller backward moves and repeated
+    times are left in place but marked. Forward jumps cannot be told from logging gaps and are only
+    reported. Returns ``(repaired times, suspect mask, events)``; events are dicts for the summary.
+    """
+    t = np.asarray(t, "datetime64[ns]")
+    suspect = np.zeros(t.shape, bool)
+    events: list[dict] = []
+    timed = np.flatnonzero(~np.isnat(t))
+    if timed.size < 3:
+        return t.copy(), suspect, events
+    sec = (t[timed] - t[timed[0]]) / np.timedelta64(1, "s")
+    dt = np.diff(sec)
+    steady = float(np.median(dt[dt > 0])) if (dt > 0).any() else 0.0
+    back = np.flatnonzero(dt < -min_step_s)
+    shift = np.zeros(sec.size)
+    for i in back:  # few steps per day: a loop over steps, not over records
+        size = dt[i] - steady
+        shift[i + 1:] -= size
+        suspect[timed[i:i + 2]] = True
+        events.append({"kind": "clock stepped back", "index": int(timed[i + 1]), "step_s": round(float(size), 3),
+                       "action": "later times moved forward by the step"})
+    small = np.flatnonzero((dt <= 0) & (dt >= -min_step_s))
+    suspect[timed[small]] = suspect[timed[small + 1]] = True
+    if small.size:
+        events.append({"kind": "time repeated or out of order", "count": int(small.size),
+                       "first_index": int(timed[small[0] + 1]), "action": "kept, flagged TIME_SUSPECT"})
+    fwd = np.flatnonzero(dt > max(min_step_s, 10 * steady))
+    for i in fwd[:20]:
+        events.append({"kind": "forward jump or logging gap", "index": int(timed[i + 1]), "gap_s": round(float(dt[i]), 3),
+                       "action": "none (cannot be told apart)"})
+    out = t.copy()
+    out[timed] = t[timed] + (shift * 1e9).round().astype("timedelta64[ns]")
+    return out, suspect, events

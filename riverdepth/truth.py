@@ -33,14 +33,14 @@ def _stats(err) -> dict:
             "std_m": round(float(err.std()), 4), "max_abs_m": round(float(np.abs(err).max()), 4)}
 
 
-def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, centreline) -> dict:
+def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, rejecting: int = qc.REJECTING) -> dict:
     """Accuracy of bed elevation, depth below CD, tide, chainage and QC against the truth."""
     truth, meta = read_truth(truth_dir)
     if len(truth) != len(sound):
         raise InputFormatError(f"{truth_dir}: truth has {len(truth)} pings, the sounder log {len(sound)}")
     tr = truth.loc[sound.ping.to_numpy()]
     good_truth = (tr.status == "good").to_numpy()
-    accepted = (np.asarray(flags) & qc.REJECTING) == 0
+    accepted = (np.asarray(flags) & rejecting) == 0
     use = accepted & good_truth
     out = {
         "bed_elevation": _stats(sound.bed_elevation_m.to_numpy()[use] - tr.bed_elevation_m.to_numpy()[use]),
@@ -62,18 +62,37 @@ def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, 
             out["bed_elevation"]["ratio_to_injected"] = round(out["bed_elevation"]["rms_m"] / combined, 3)
     on_line = (np.asarray(flags) & (Flag.STOPPED | Flag.BEYOND_CENTRELINE)) == 0
     out["cross_section_chainage"] = cross_section_agreement(sound, tr, use & on_line, directions)
-    # QC against truth: how many bad pings were caught, how many good ones flagged
-    bad = ~good_truth
-    depth_flags = (np.asarray(flags) & (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO)) != 0
-    out["qc"] = {
-        "bad_pings": int(bad.sum()),
-        "bad_caught": int((bad & depth_flags).sum()),
-        "good_pings": int(good_truth.sum()),
-        "good_flagged": int((good_truth & depth_flags).sum()),
-        "by_status": {st: {"n": int((tr.status == st).sum()), "flagged": int(((tr.status == st).to_numpy() & depth_flags).sum())}
-                      for st in sorted(tr.status.unique())},
-    }
+    out["qc"] = score_qc(tr.status.to_numpy(), np.asarray(flags), meta)
     return out
+
+
+#: Flags a filter sets on a doubtful sounding (not the ones that only describe it: stopped, tide held, …).
+FILTER_FLAGS = (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO | Flag.SPIKE | Flag.GNSS_FLOAT | Flag.GNSS_DGPS
+                | Flag.GNSS_SINGLE | Flag.GNSS_STD | Flag.TILT | Flag.TIME_SUSPECT)
+
+
+def score_qc(status, flags, meta: dict) -> dict:
+    """Filters against truth: a bad ping is caught when the flag meant for its kind is set; a good ping is
+    falsely flagged when any filter flag is set."""
+    from .sim.messy import STATUS_FLAGS
+
+    meant = {**STATUS_FLAGS, **{k: v["caught_by"] for k, v in meta.get("messy", {}).get("statuses", {}).items()}}
+    good = status == "good"
+    caught = np.zeros(status.shape, bool)
+    by_status = {}
+    for st in sorted(set(status) - {"good"}):
+        sel = status == st
+        mask = sum(int(Flag[name]) for name in meant.get(st, [])) or int(FILTER_FLAGS)
+        hit = sel & ((flags & mask) != 0)
+        caught |= hit
+        by_status[st] = {"n": int(sel.sum()), "caught": int(hit.sum()), "by": meant.get(st, ["any filter"])}
+    false = good & ((flags & FILTER_FLAGS) != 0)
+    n_bad = int((~good).sum())
+    return {"bad_pings": n_bad, "bad_caught": int(caught.sum()),
+            "caught_share": round(float(caught.sum() / n_bad), 5) if n_bad else None,
+            "good_pings": int(good.sum()), "good_flagged": int(false.sum()),
+            "good_flagged_share": round(float(false.sum() / good.sum()), 5) if good.any() else None,
+            "by_status": by_status}
 
 
 def cross_section_agreement(sound, tr, use, directions) -> dict:

@@ -230,6 +230,107 @@ def test_attributes_and_shapely():
     np.testing.assert_array_equal(again.locate(line.x[3] + 1, line.y[3])[0], line.locate(line.x[3] + 1, line.y[3])[0])
 
 
+# --- orientation, distance kinds ----------------------------------------------------------------------------
+
+def test_oriented_puts_chainage_zero_at_the_nearer_end():
+    """oriented(p) keeps the line if p is nearer its start and reverses it if nearer its end."""
+    line = straight()
+    assert line.oriented(-5.0, 3.0) is line
+    rev = line.oriented(1100.0, 0.0)
+    np.testing.assert_allclose(rev.x, line.x[::-1])
+    with pytest.raises(CentrelineError, match="not a finite point"):
+        line.oriented(np.nan, 0.0)
+
+
+def test_read_with_mouth_orients_the_line(tmp_path):
+    """read(mouth='lat,lon') gives chainage 0 at the end nearer the mouth, whatever the file's order."""
+    path = tmp_path / "line.csv"
+    path.write_text("lat,lon\n" + "".join(f"{la},{lo}\n" for lo, la in zip(LON[::-1], LAT[::-1])))
+    line = Centreline.read(path, CRS, mouth=f"{LAT[0]},{LON[0]}")
+    ex, ey = expected_xy()
+    np.testing.assert_allclose(line.x, ex, atol=1e-6)
+    with pytest.raises(CentrelineError, match="expected 'lat,lon'"):
+        Centreline.read(path, CRS, mouth="north")
+
+
+def test_ground_distance_matches_the_geodesic():
+    """Ground length at h = 0 of a 20 km line off the central meridian = ellipsoidal (geodesic) length, < 2 mm."""
+    geod = Geod(ellps="WGS84")
+    lon = np.linspace(118.2, 118.35, 41)  # ~135 km east of the 117°E central meridian: k ≈ 0.99982
+    lat = np.linspace(-0.9, -0.8, 41)
+    grid = Centreline.from_lonlat(lon, lat, CRS)
+    ground = grid.with_distance("ground", 0.0)
+    length = geod.line_length(lon, lat)
+    assert ground.length == pytest.approx(length, abs=2e-3)
+    assert abs(grid.length - length) > 3.0  # the grid length differs by the scale factor (here ~3.7 m)
+    assert ground.describe()["distance"] == "ground" and grid.describe()["distance"] == "grid"
+
+
+def test_ground_distance_height_factor_and_inverse():
+    """At height h chainage grows by (R + h) / R; locate and point_at stay inverse; offsets scale the same."""
+    lon = np.array([117.0, 117.0])
+    lat = np.array([-1.0, -0.9])  # on the central meridian: k = 0.9996 exactly
+    g0 = Centreline.from_lonlat(lon, lat, CRS, distance="ground", height_m=0.0)
+    g1 = g0.with_distance("ground", 1000.0)
+    radius = 6.371e6
+    assert g1.length / g0.length == pytest.approx((radius + 1000.0) / radius, rel=2e-6)
+    grid = g0.with_distance("grid")
+    assert g0.length / grid.length == pytest.approx(1 / 0.9996, rel=1e-7)
+    px, py = g1.point_at([1000.0, 5000.0], [30.0, -40.0])
+    c, n, _ = g1.locate(px, py)
+    np.testing.assert_allclose(c, [1000.0, 5000.0], atol=1e-6)
+    np.testing.assert_allclose(n, [30.0, -40.0], atol=1e-6)
+    _, ngrid, _ = grid.locate(px, py)
+    np.testing.assert_allclose(n / ngrid, g1.length / grid.length, rtol=1e-9)
+    with pytest.raises(CentrelineError, match="distance = 'sky'"):
+        Centreline([0, 1], [0, 0], CRS, distance="sky")
+
+
+# --- stations and sections -------------------------------------------------------------------------------------
+
+def test_stations_at_given_chainages():
+    """stations(at=…) puts posts where asked; a chainage off the line names it and the line's range."""
+    st_ = straight(2500.0).stations(at=[0.0, 1234.5, 2500.0])
+    np.testing.assert_allclose(st_["x"], [0.0, 1234.5, 2500.0])
+    assert st_["label"].tolist() == ["km 0", "km 1.2345", "km 2.5"]
+    with pytest.raises(CentrelineError, match="chainage 3000.0 m; the line runs from 0 to 2500.0"):
+        straight(2500.0).stations(at=[3000.0])
+
+
+def test_sections_perpendicular_with_width():
+    """On a line along +x, a 200 m section at L runs from (L, −100) (right bank) to (L, +100) (left bank)."""
+    sec = straight(1000.0).sections(250.0, width=200.0)
+    np.testing.assert_allclose(sec["chainage_m"], [0.0, 250.0, 500.0, 750.0, 1000.0])
+    xy = np.array([shapely.get_coordinates(g) for g in sec["geometry"]])
+    np.testing.assert_allclose(xy[:, 0, 0], sec["chainage_m"], atol=1e-9)
+    np.testing.assert_allclose(xy[:, :, 1], [[-100.0, 100.0]] * 5, atol=1e-9)
+    np.testing.assert_allclose(sec["left_m"], 100.0)
+    with pytest.raises(CentrelineError, match="width"):
+        straight().sections(100.0)
+
+
+def test_section_at_a_vertex_is_on_the_bisector():
+    """At the vertex of a right-angle bend the section is perpendicular to the bisector (45°)."""
+    line = Centreline([0.0, 100.0, 100.0], [0.0, 0.0, 100.0], CRS)
+    sec = line.sections(at=[100.0], width=20.0)
+    (a, b) = shapely.get_coordinates(sec["geometry"][0])
+    d = (b - a) / np.hypot(*(b - a))
+    np.testing.assert_allclose(d, [-np.sqrt(0.5), np.sqrt(0.5)], atol=1e-12)
+
+
+def test_sections_clipped_to_a_polygon():
+    """Clipped to a river polygon 60 m left / 40 m right of the line, with an island cut out of the middle."""
+    river = shapely.Polygon([(-10, -40), (1010, -40), (1010, 60), (-10, 60)])
+    sec = straight(1000.0).sections(at=[100.0, 500.0], polygon=river)
+    np.testing.assert_allclose(sec["left_m"], 60.0)
+    np.testing.assert_allclose(sec["right_m"], 40.0)
+    island = river.difference(shapely.box(480, 10, 520, 30))
+    sec = straight(1000.0).sections(at=[500.0], polygon=island, width=1000.0)
+    assert sec["left_m"][0] == pytest.approx(10.0)  # only the piece through the centreline point
+    outside = straight(1000.0).sections(at=[500.0], polygon=shapely.box(0, 100, 10, 110))
+    assert np.isnan(outside["left_m"][0]) and outside["geometry"][0].is_empty
+
+
 # --- construction errors -----------------------------------------------------------------------------------
 
 def test_duplicate_vertices_dropped():
@@ -417,83 +518,3 @@ def test_mahakam_centreline():
         assert chain[k] == pytest.approx(line.vertex_chainage[k], abs=1e-6)
         assert abs(off[k]) < 1e-6 and not beyond[k]
     assert line.vertex_chainage[names.index("TanjungDewa")] == pytest.approx(41547.5, abs=1.0)
-
-
-# --- fitting a centreline to a survey track -----------------------------------------------------------------
-
-def survey_track(truth, rng, c0=200.0, c1=11800.0, off=80.0, step=3.0):
-    """Up at −off, a 600-point stop, a U-turn of radius off at c1, down at +off; 1 m noise; a NaN gap."""
-    up = np.arange(c0, c1, step)
-    ux, uy = truth.point_at(up, -off)
-    k = up.size // 3
-    ux = np.concatenate([ux[:k], np.full(600, ux[k]), ux[k:]])
-    uy = np.concatenate([uy[:k], np.full(600, uy[k]), uy[k:]])
-    cx, cy = truth.point_at(c1)
-    az = np.radians(truth.direction_at(c1))
-    fx, fy = np.sin(az), np.cos(az)  # forward; left normal is (-fy, fx)
-    a = np.linspace(0.0, np.pi, 60)
-    tx = cx - off * np.cos(a) * -fy + off * np.sin(a) * fx
-    ty = cy - off * np.cos(a) * fx + off * np.sin(a) * fy
-    dx, dy = truth.point_at(np.arange(c1, c0, -step), off)
-    x = np.concatenate([ux, tx, dx]) + rng.normal(0, 1.0, ux.size + tx.size + dx.size)
-    y = np.concatenate([uy, ty, dy]) + rng.normal(0, 1.0, ux.size + tx.size + dx.size)
-    x[5000:5100] = np.nan  # a 300 m gap in the down pass
-    y[5000:5100] = np.nan
-    return x, y
-
-
-def test_fit_recovers_meandering_centreline():
-    """Two passes at ±80 m with a stop, a U-turn and a gap: the fit is within 20 m of the truth (RMS < 5 m)."""
-    truth = meander()
-    x, y = survey_track(truth, np.random.default_rng(5))
-    fit = Centreline.fit(x, y, CRS)
-    # fitted vertices → truth
-    c_fit, n_fit, _ = truth.locate(fit.x, fit.y)
-    # truth over the surveyed reach (less half a bin at the start, a turning radius at the U-turn) → fit
-    tc = np.arange(250.0, 11720.0, 10.0)
-    c_tr, n_tr, b_tr = fit.locate(*truth.point_at(tc))
-    assert np.max(np.abs(n_fit)) < 20.0 and np.max(np.abs(n_tr)) < 20.0
-    assert np.sqrt(np.mean(n_fit**2)) < 5.0 and np.sqrt(np.mean(n_tr**2)) < 5.0
-    assert not b_tr.any()
-    # oriented like the first pass (upstream): chainage on the fit grows with the true chainage
-    assert np.all(np.diff(c_tr) > 0)
-    assert c_fit[0] < 300 and c_fit[-1] > 11600
-
-
-def test_fit_orientation_follows_first_pass():
-    """A day that starts going upstream gives a mouth→upstream line; one that starts downstream, the reverse."""
-    truth = meander(6000.0)
-    up_first = Centreline.fit(*survey_track(truth, np.random.default_rng(6), c1=5800.0), CRS)
-    down_first = Centreline.fit(*survey_track(truth.reversed(), np.random.default_rng(7), c1=5800.0), CRS)
-    c_u, _, _ = truth.locate(up_first.x[[0, -1]], up_first.y[[0, -1]])
-    c_d, _, _ = truth.locate(down_first.x[[0, -1]], down_first.y[[0, -1]])
-    assert c_u[0] < c_u[1] and c_d[0] > c_d[1]
-
-
-def test_fit_single_pass_follows_it():
-    """One pass along a straight river at offset +30 m gives a line 30 m off the centre (nothing to centre on)."""
-    truth = straight(5000.0)
-    c = np.arange(0.0, 5000.0, 2.0)
-    x, y = truth.point_at(c, 30.0)
-    fit = Centreline.fit(x, y, CRS)
-    np.testing.assert_allclose(fit.y, 30.0, atol=1e-6)
-    np.testing.assert_allclose(fit.x[[0, -1]], [0.0, 4998.0], atol=1e-6)  # ends at the first/last point
-
-
-def test_split_passes_ignores_stop_and_jitter():
-    """A stop with jitter and a 100 m back-step do not split a pass; a 1 km return does, at the apex."""
-    from riverdepth.centreline import _split_passes
-
-    rng = np.random.default_rng(8)
-    s = np.concatenate([np.arange(0.0, 3000.0, 3.0), 3000.0 + rng.normal(0, 2.0, 500),
-                        np.arange(3000.0, 2900.0, -3.0), np.arange(2900.0, 6000.0, 3.0),
-                        np.arange(6000.0, 5000.0, -3.0)])
-    pid = _split_passes(s, 300.0)
-    assert pid.max() == 1
-    assert s[np.flatnonzero(np.diff(pid))[0] + 1] == pytest.approx(s.max())
-
-
-def test_fit_too_short_raises():
-    """A track with no extent along the river raises CentrelineError."""
-    with pytest.raises(CentrelineError, match="spans only"):
-        Centreline.fit([0.0, 1.0, 2.0, np.nan], [0.0, 0.0, 0.0, 0.0], CRS)

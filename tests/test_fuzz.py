@@ -117,13 +117,7 @@ def test_tide_table_fixture_reads():
     assert [x.name for x in g] == ["Kuala"] and len(g[0].times) == 4
 
 
-# io/tides.py opens tables as UTF-8 and lets UnicodeDecodeError escape (found by these tests; reported, the
-# reader is being reworked elsewhere). Any other exception still fails; once fixed these pass (XPASS).
-_DECODE_BUG = pytest.mark.xfail(raises=UnicodeDecodeError, strict=False,
-                                reason="tide-table reader raises UnicodeDecodeError on non-UTF-8 bytes")
-
-
-@_DECODE_BUG
+# These found that non-UTF-8 bytes escaped as UnicodeDecodeError; the reader now gives a one-line error.
 @settings(max_examples=150, suppress_health_check=[HealthCheck.too_slow])
 @given(st.binary(max_size=300), st.booleans())
 def test_tide_tables_arbitrary_bytes(data, in_index):
@@ -135,7 +129,6 @@ def test_tide_tables_arbitrary_bytes(data, in_index):
         assert str(exc) and "\n" not in str(exc).strip()
 
 
-@_DECODE_BUG
 @settings(max_examples=200, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.booleans(), st.integers(0, 400), st.binary(max_size=4), st.integers(0, 3)),
                 min_size=1, max_size=5))

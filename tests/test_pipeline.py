@@ -39,8 +39,10 @@ def test_every_ping_is_accounted_for(result, day):
     assert s["pings"]["total"] == truth_rows == s["inputs"]["sounder"]["sentences"]["DPT"]
     assert s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"] == truth_rows
     assert s["inputs"]["sounder"]["lines_reconcile"] and s["pings"]["reconciles"]
-    # a 2-minute base outage at 5 Hz: about 600 pings cannot be positioned (max_gap_s = 3)
-    assert 590 <= s["pings"]["rejected_layer"] <= 615
+    # a 2-minute base outage at 5 Hz: its first 10 s are dead-reckoned (gnss.dead_reckoning_s), the other
+    # ~110 s (≈ 550 pings) cannot be positioned (max_gap_s = 3)
+    assert 540 <= s["pings"]["rejected_layer"] <= 565
+    assert 45 <= s["pings"]["per_flag"]["DEAD_RECKONED"] <= 55
     assert s["pings"]["per_flag"]["NO_POSITION"] == s["pings"]["rejected_layer"]
 
 
@@ -80,7 +82,7 @@ def test_geopackage_layers_open_with_crs(result, day):
     """Every layer of survey.gpkg opens with pyogrio, spatial layers in the survey CRS."""
     gpkg = day / "out" / "survey.gpkg"
     layers = dict(pyogrio.list_layers(gpkg))
-    assert set(layers) == {"soundings", "track", "centreline", "stations", "gauges", "rejected"}
+    assert {"soundings", "track", "centreline", "stations", "gauges", "rejected"} <= set(layers)  # + products' layers
     for name, geom in layers.items():
         info = pyogrio.read_info(gpkg, layer=name)
         if geom is not None:
@@ -167,3 +169,13 @@ def test_rerun_gives_identical_products(result, day, tmp_path):
     for volatile in ("timings_s", "processing_time_s", "products"):
         sa.pop(volatile, None), sb.pop(volatile, None)
     assert sa == sb
+
+
+def test_latency_is_estimated_from_the_data(day, tmp_path):
+    """With sounder.latency_s misconfigured as 0.05 s, the data give back the true 0.35 s (+ jitter) within 0.05 s."""
+    toml = tmp_path / "survey.toml"
+    toml.write_text((day / "survey.toml").read_text().replace("latency_s = 0.35", "latency_s = 0.05")
+                    .replace('"raw/', f'"{day}/raw/').replace('"tide_tables"', f'"{day}/tide_tables"')
+                    .replace('"centreline.csv"', f'"{day}/centreline.csv"').replace('"truth"', f'"{day}/truth"'))
+    est = process(toml).summary["sounder_latency"]
+    assert est["estimated"] and est["estimated_s"] == pytest.approx(0.3525, abs=0.05)

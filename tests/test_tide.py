@@ -288,7 +288,7 @@ def test_other_bad_tables_and_arguments_raise():
     with pytest.raises(TideError, match="share chainage"):
         RiverTide([prog_gauge("A", 0.0), prog_gauge("B", L)], [5.0, 5.0])
     with pytest.raises(TideError, match="no chainage"):
-        RiverTide([prog_gauge("A", 0.0)])
+        RiverTide([prog_gauge("A", 0.0), prog_gauge("B", L)])
     with pytest.raises(TideError, match="'hold' or 'refuse'"):
         two_gauge_river(beyond="extrapolate")
     with pytest.raises(TideError, match="numbers"):
@@ -355,7 +355,9 @@ def test_span_is_covered_everywhere():
     for edge in rt.span:
         assert not np.isnan(rt.level(s, edge).level_m).any()
     assert np.isnan(rt.level(s, rt.span[0] - np.timedelta64(1, "s")).level_m).any()
-    assert np.isnan(rt.level(s, rt.span[1] + np.timedelta64(1, "s")).level_m).any()
+    # just after the span, points next to A (w > 0) have no paired event left; at A itself its own curve goes on
+    after = rt.level([0.0, 1.0, 0.5 * L], rt.span[1] + np.timedelta64(1, "s")).level_m
+    np.testing.assert_array_equal(np.isnan(after), [False, True, False])
 
 
 def test_level_is_fast():

@@ -1,6 +1,6 @@
-"""Read one polyline (vertices in order) from a CSV of lat/lon or from a GIS vector file.
+"""Vector data of a centreline: read one polyline, read survey tracks and point tables, write a centreline.
 
-Formats:
+Reading a line (:func:`read_line`):
 
 - CSV (``.csv``, ``.txt``): one vertex a row, in file order; columns ``latitude_deg``/``longitude_deg``,
   ``lat``/``lon`` or ``latitude``/``longitude`` (any case; other columns ignored; ``#`` lines are comments);
@@ -11,6 +11,11 @@ Formats:
 All line features of the layer and the parts of a MultiLineString are joined end to end into one line (a
 part may be turned round to join); the line keeps the direction of the first part. Parts that do not join,
 or that branch, are an error rather than a guess.
+
+Tracks (:func:`read_track`): RTKLIB ``.pos``, NMEA logs (GGA/GLL fixes), CSV of lat/lon with an optional
+time column, or the points/lines of a GIS layer, each in file order. Point tables (:func:`read_points`):
+CSV with lat/lon or x/y columns. :func:`write_centreline` writes GeoPackage (layers ``centreline``,
+``stations``), GeoJSON or a CSV of vertices, atomically.
 """
 
 from __future__ import annotations
@@ -26,7 +31,8 @@ from pyproj import CRS
 
 from ..errors import CentrelineError, InputFileError, InputFormatError
 
-__all__ = ["VectorLine", "read_line", "LATLON_COLUMNS"]
+__all__ = ["VectorLine", "read_line", "LATLON_COLUMNS", "XY_COLUMNS", "TIME_COLUMNS", "Track", "read_track",
+           "PointTable", "read_points", "locate_points", "write_centreline"]
 
 log = logging.getLogger(__name__)
 
@@ -36,7 +42,12 @@ LATLON_COLUMNS: tuple[tuple[str, str], ...] = (
     ("lat", "lon"),
     ("latitude", "longitude"),
 )
+#: accepted projected (x, y) column pairs of a point table (compared lower-case)
+XY_COLUMNS: tuple[tuple[str, str], ...] = (("x", "y"), ("x_m", "y_m"), ("easting", "northing"), ("e", "n"))
+#: accepted time columns of a track or point table (compared lower-case)
+TIME_COLUMNS: tuple[str, ...] = ("time", "time_utc", "timestamp", "datetime", "utc")
 _CSV_SUFFIXES = (".csv", ".txt")
+_OGR_SUFFIXES = (".gpkg", ".geojson", ".json", ".shp", ".fgb", ".gml", ".kml")
 _WGS84 = CRS.from_epsg(4326)
 
 
@@ -191,3 +202,225 @@ def _join_parts(geoms, where: str) -> tuple[np.ndarray, np.ndarray]:
         rest.remove(j)
     xy = np.concatenate(chain)
     return xy[:, 0].copy(), xy[:, 1].copy()
+
+
+# --- survey tracks ---------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Track:
+    """One survey track as read: WGS 84 ``lon``/``lat`` degrees (NaN where unusable) and UTC ``time`` (NaT if none)."""
+
+    lon: np.ndarray
+    lat: np.ndarray
+    time: np.ndarray
+    path: Path
+    kind: str
+
+    def __len__(self) -> int:
+        return int(self.lon.size)
+
+
+def read_track(path) -> Track:
+    """Positions of one track file in time (file) order; the format is told by the suffix.
+
+    ``.pos``: RTKLIB solution; ``.csv``: lat/lon columns as for a centreline CSV, optional time column
+    (:data:`TIME_COLUMNS`, ISO 8601, naive = UTC); GeoPackage/GeoJSON/Shapefile: the points (or line
+    vertices) of the first layer, reprojected to WGS 84; anything else: an NMEA 0183 log (GGA/GLL fixes).
+    """
+    path = Path(path)
+    if not path.exists():
+        raise InputFileError(f"{path}: no such track file (expected RTKLIB .pos, NMEA, CSV of lat/lon, GeoPackage)")
+    suffix = path.suffix.lower()
+    if suffix == ".pos":
+        from .ppk import read_pos
+
+        sol = read_pos(path)
+        return Track(np.asarray(sol.lon, float), np.asarray(sol.lat, float), np.asarray(sol.time, "datetime64[ns]"),
+                     path, "RTKLIB .pos")
+    if suffix in _CSV_SUFFIXES:
+        table = read_points(path)
+        if table.kind != "latlon":
+            raise InputFormatError(f"{path}: a track CSV needs latitude/longitude columns "
+                                   f"({', '.join(f'{a}/{b}' for a, b in LATLON_COLUMNS)}), found {list(table.frame.columns)}")
+        return Track(table.x, table.y, table.time, path, "CSV")
+    if suffix in _OGR_SUFFIXES:
+        return _read_ogr_track(path)
+    from .nmea import read_nmea
+
+    fixes = read_nmea(path).fixes
+    if len(fixes.lat) == 0:
+        raise InputFormatError(f"{path}: no GGA/GLL position fixes; a track is an RTKLIB .pos, an NMEA log with "
+                               "fixes, a CSV of lat/lon or a GeoPackage/GeoJSON of points")
+    return Track(np.asarray(fixes.lon, float), np.asarray(fixes.lat, float), np.asarray(fixes.time, "datetime64[ns]"),
+                 path, "NMEA")
+
+
+def _read_ogr_track(path: Path) -> Track:
+    import pyogrio
+    from pyogrio.errors import DataLayerError, DataSourceError
+    from pyproj import Transformer
+
+    try:
+        meta, _, wkb, _ = pyogrio.raw.read(path, columns=[], force_2d=True)
+    except (DataLayerError, DataSourceError) as exc:
+        raise InputFormatError(f"{path}: not a vector file GDAL can read ({exc})") from None
+    geoms = shapely.from_wkb(wkb) if wkb is not None else np.array([])
+    xy = shapely.get_coordinates(geoms[~shapely.is_empty(geoms)]) if len(geoms) else np.zeros((0, 2))
+    if xy.shape[0] == 0:
+        raise InputFormatError(f"{path}: no points or lines in the first layer")
+    if meta.get("crs") is None:
+        raise InputFormatError(f"{path}: the layer has no CRS; save it with its CRS")
+    lon, lat = Transformer.from_crs(CRS.from_user_input(meta["crs"]), _WGS84, always_xy=True).transform(xy[:, 0], xy[:, 1])
+    return Track(np.asarray(lon), np.asarray(lat), np.full(xy.shape[0], np.datetime64("NaT"), "datetime64[ns]"),
+                 path, "GIS layer")
+
+
+# --- point tables ------------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PointTable:
+    """A CSV of points: the ``frame`` as read, coordinates ``x``/``y`` (lon/lat for ``kind == "latlon"``,
+    projected for ``"xy"``), the column names used, and ``time`` (NaT without a time column)."""
+
+    frame: object
+    kind: str
+    columns: tuple[str, str]
+    x: np.ndarray
+    y: np.ndarray
+    time: np.ndarray
+    time_column: str | None
+    path: Path
+
+
+def read_points(path) -> PointTable:
+    """Read a CSV of points with lat/lon (:data:`LATLON_COLUMNS`) or x/y (:data:`XY_COLUMNS`) columns, any case.
+
+    Lines starting with ``#`` are comments. A time column (:data:`TIME_COLUMNS`) is parsed as UTC when
+    present. A non-numeric or out-of-range coordinate names its line.
+    """
+    import pandas as pd
+
+    path = Path(path)
+    if not path.exists():
+        raise InputFileError(f"{path}: no such points file")
+    try:
+        frame = pd.read_csv(path, comment="#", skipinitialspace=True)
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        raise InputFormatError(f"{path}: not a readable CSV ({exc})") from None
+    lower = {str(c).strip().lower(): c for c in frame.columns}
+    pair, kind = None, None
+    for a, b in LATLON_COLUMNS:
+        if a in lower and b in lower:
+            pair, kind = (lower[a], lower[b]), "latlon"
+            break
+    else:
+        for a, b in XY_COLUMNS:
+            if a in lower and b in lower:
+                pair, kind = (lower[a], lower[b]), "xy"
+                break
+    if pair is None:
+        accepted = ", ".join(f"{a}/{b}" for a, b in LATLON_COLUMNS + XY_COLUMNS)
+        raise InputFormatError(f"{path}: no coordinate columns in header {list(frame.columns)}; accepted pairs "
+                               f"(any case): {accepted}")
+    first_col, second_col = pair  # latlon: (lat, lon); xy: (x, y)
+    values = {}
+    for col in pair:
+        v = pd.to_numeric(frame[col], errors="coerce").to_numpy(float)
+        bad = ~np.isfinite(v)
+        if kind == "latlon":
+            lo, hi = (-90.0, 90.0) if col == first_col else (-180.0, 360.0)
+            bad |= (v < lo) | (v > hi)
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            if kind == "latlon":
+                want = "a number in [-90, 90] degrees" if col == first_col else "a number in [-180, 360] degrees"
+            else:
+                want = "a finite number of metres"
+            raise InputFormatError(f"{path}: row {k + 1} of the data: {col} = {str(frame[col].iloc[k])!r} is not {want}")
+        values[col] = v
+    tcol = next((lower[c] for c in TIME_COLUMNS if c in lower), None)
+    if tcol is not None:
+        t = pd.to_datetime(frame[tcol], utc=True, errors="coerce", format="ISO8601")
+        time = t.dt.tz_convert(None).to_numpy("datetime64[ns]")
+    else:
+        time = np.full(len(frame), np.datetime64("NaT"), "datetime64[ns]")
+    if kind == "latlon":
+        x, y = values[second_col], values[first_col]  # lon, lat
+        columns = (second_col, first_col)
+    else:
+        x, y = values[first_col], values[second_col]
+        columns = (first_col, second_col)
+    return PointTable(frame, kind, columns, x, y, time, tcol, path)
+
+
+def locate_points(line, table: PointTable, *, xy_crs=None, track: bool = False, max_offset: float | None = None,
+                  **kwargs):
+    """``table.frame`` with ``chainage_m``, ``offset_m`` (mm, in ``line.distance`` metres) and ``beyond`` added.
+
+    Lat/lon points are projected to the line's CRS; x/y points are taken in ``xy_crs`` (default: the
+    line's CRS). With ``track``, the rows are one track: in time order when the table has a time column,
+    else in row order (see :meth:`Centreline.locate`; other keywords go there).
+    """
+    from pyproj import Transformer
+
+    from ..geodesy import Projector
+
+    if table.kind == "latlon":
+        x, y = Projector(line.crs).forward(table.x, table.y)
+    elif xy_crs is not None and not CRS.from_user_input(xy_crs).equals(line.crs):
+        x, y = Transformer.from_crs(CRS.from_user_input(xy_crs), line.crs, always_xy=True).transform(table.x, table.y)
+    else:
+        x, y = table.x, table.y
+    if track:
+        has_time = table.time_column is not None and not np.isnat(table.time).all()
+        kwargs = {**kwargs, **({"time": table.time} if has_time else {"track": True})}
+    chain, off, beyond = line.locate(np.asarray(x), np.asarray(y), max_offset=max_offset, **kwargs)
+    out = table.frame.copy()
+    out["chainage_m"] = np.round(chain, 3)
+    out["offset_m"] = np.round(off, 3)
+    out["beyond"] = beyond
+    return out
+
+
+# --- writing a centreline ----------------------------------------------------------------------------------------
+
+def write_centreline(path, line, *, stations: float | None = 1000.0, attributes: dict | None = None) -> Path:
+    """Write ``line`` (a :class:`~riverdepth.centreline.Centreline`) to ``path``, atomically.
+
+    ``.gpkg``: layer ``centreline`` (with ``length_m``, ``distance``, ``chainage`` (what it means) and
+    ``attributes`` as fields) and, with ``stations`` (metres), layer ``stations`` (km posts);
+    ``.geojson``: the line only; ``.csv``: one vertex a row, ``latitude_deg,longitude_deg,chainage_m`` from the mouth (the
+    format :func:`read_line` reads back).
+    """
+    import geopandas as gpd
+    import pyogrio
+
+    from ..geodesy import Projector
+    from .atomic import atomic_path, atomic_write_text
+
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix in _CSV_SUFFIXES:
+        lon, lat = Projector(line.crs).inverse(line.x, line.y)
+        rows = [f"# riverdepth centreline {line.name}: {line.distance_note()}", "latitude_deg,longitude_deg,chainage_m"]
+        rows += [f"{a:.9f},{b:.9f},{c:.3f}" for a, b, c in zip(lat.tolist(), lon.tolist(), line.vertex_chainage.tolist())]
+        atomic_write_text(path, "\n".join(rows) + "\n")
+        return path
+    drivers = {".gpkg": "GPKG", ".geojson": "GeoJSON", ".json": "GeoJSON"}
+    if suffix not in drivers:
+        raise InputFormatError(f"{path}: cannot write a centreline as {suffix or 'a file without suffix'}; "
+                               "use .gpkg, .geojson or .csv")
+    fields = {"name": [line.name], "length_m": [float(line.length)], "distance": [line.distance],
+              "chainage": [line.distance_note()]}
+    for key, value in (attributes or {}).items():
+        fields[key] = [value]
+    layers = {"centreline": gpd.GeoDataFrame(fields, geometry=[line.to_shapely()], crs=line.crs)}
+    if stations and suffix == ".gpkg":
+        st = line.stations(stations)
+        layers["stations"] = gpd.GeoDataFrame({"label": st["label"], "chainage_m": st["chainage_m"],
+                                               "azimuth_deg": st["azimuth_deg"]},
+                                              geometry=shapely.points(st["x"], st["y"]), crs=line.crs)
+    with atomic_path(path, suffix=suffix) as tmp:
+        for name, frame in layers.items():
+            pyogrio.write_dataframe(frame, tmp, layer=name, driver=drivers[suffix])
+    return path

@@ -273,7 +273,7 @@ class River:
         i = names.index("M2") if "M2" in names else 0
         return c.current_amplitude_mps * np.sin(args[i] + np.deg2rad(40.0)) * self.tide_factor(s)
 
-    def tide_extremes(self, s: float, t0, t1, step_s: int = 60):
+    def tide_extremes(self, s: float, t0, t1, step_s: int = 60, min_range_m: float = 0.05):
         """High and low waters of the true level at chainage s in [t0, t1] on a whole-minute grid.
 
         Returns (times datetime64[ns], heights m, kinds "HW"/"LW"); heights are the exact level at the
@@ -284,6 +284,15 @@ class River:
         h = self.tide(float(s), t)
         d = np.diff(h)
         i = np.flatnonzero((np.sign(d[:-1]) != np.sign(d[1:])) & (d[:-1] != 0)) + 1
+        # a stand (an LW/HW pair a few cm apart on the rise, from the overtides) is not a tide in a published
+        # table: drop such pairs, keeping the extremes alternating
+        while i.size > 2:
+            small = np.flatnonzero(np.abs(np.diff(h[i])) < min_range_m)
+            small = small[(small > 0) & (small < i.size - 2)]
+            if not small.size:
+                break
+            k = small[0]
+            i = np.delete(i, [k, k + 1])
         kinds = np.where(d[i - 1] > 0, "HW", "LW")
         return t[i], h[i], kinds
 
