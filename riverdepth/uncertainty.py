@@ -1,0 +1,154 @@
+"""Vertical uncertainty of soundings and the IHO S-44 order they meet.
+
+IHO S-44 (6th edition, 2020) allows a total vertical uncertainty at the **95 % confidence level** of
+``TVU = sqrt(a² + (b·d)²)`` for a depth ``d`` (DESIGN.md, "Vertical uncertainty"):
+
+============  ======  =======
+order         a (m)   b
+============  ======  =======
+Exclusive     0.15    0.0075
+Special       0.25    0.0075
+1a / 1b       0.50    0.013
+2             1.00    0.023
+============  ======  =======
+
+A sounding's *estimated* TVU combines independent 1-σ components in quadrature and scales the result to
+95 % with k = 1.96 (one-dimensional normal):
+
+- the echo sounder: ``sqrt(a_s² + (b_s·d)²)`` with a_s = 0.03 m, b_s = 0.1 % of depth by default;
+- the GNSS height (``sdu`` of the RTKLIB solution): it enters the depth below chart datum through the heave
+  taken from the GNSS height, and the bed elevation directly;
+- the tide (``tide_uncertainty_m`` per sounding when the tide stage provides it; otherwise the value implied
+  by the pass-to-pass disagreement of the chart-datum height, see :func:`tide_sigma_from_pass_agreement`).
+
+Functions take scalars or arrays and return arrays (NaN in → NaN out).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["IHO_ORDERS", "ORDER_NAMES", "K95", "allowed_tvu", "sounder_sigma", "estimate_tvu", "best_order",
+           "order_shares", "tide_sigma_from_pass_agreement", "gnss_sigma_at"]
+
+#: (a m, b) of each IHO S-44 (6th ed.) order, strictest first; 1b has the TVU of 1a.
+IHO_ORDERS: dict[str, tuple[float, float]] = {
+    "exclusive": (0.15, 0.0075),
+    "special": (0.25, 0.0075),
+    "1a": (0.50, 0.013),
+    "2": (1.00, 0.023),
+}
+#: order names strictest first (as used in ``best_order`` and ``order_shares``)
+ORDER_NAMES: tuple[str, ...] = tuple(IHO_ORDERS)
+#: coverage factor from a 1-σ uncertainty to the 95 % level of S-44 (one-dimensional normal)
+K95 = 1.96
+
+
+def allowed_tvu(depth_m, order: str) -> np.ndarray:
+    """Maximum allowed TVU (m, 95 %) of ``order`` at depth ``depth_m`` (m).
+
+    >>> float(allowed_tvu(10.0, "special"))  # sqrt(0.25² + (0.0075·10)²)
+    0.261...
+    """
+    try:
+        a, b = IHO_ORDERS[order]
+    except KeyError:
+        raise ValueError(f"IHO order {order!r} unknown; expected one of {', '.join(ORDER_NAMES)}") from None
+    d = np.abs(np.asarray(depth_m, float))
+    return np.sqrt(a * a + (b * d) ** 2)
+
+
+def sounder_sigma(depth_m, a: float = 0.03, b: float = 0.001) -> np.ndarray:
+    """1-σ uncertainty (m) of an echo sounder of accuracy ``a`` (m) and ``b`` (fraction of depth)."""
+    d = np.abs(np.asarray(depth_m, float))
+    return np.sqrt(a * a + (b * d) ** 2)
+
+
+def estimate_tvu(depth_m, *, gnss_sigma_m=None, tide_sigma_m=None, sounder_a: float = 0.03,
+                 sounder_b: float = 0.001, k: float = K95) -> np.ndarray:
+    """Estimated TVU (m, at the 95 % level by default) of soundings at depth ``depth_m``.
+
+    Components are 1-σ, independent, combined in quadrature and multiplied by ``k``. ``None`` leaves a
+    component out; NaN in a given component makes that sounding's TVU NaN (unknown, not zero).
+    """
+    d = np.asarray(depth_m, float)
+    var = sounder_sigma(d, sounder_a, sounder_b) ** 2
+    for comp in (gnss_sigma_m, tide_sigma_m):
+        if comp is not None:
+            var = var + np.asarray(comp, float) ** 2
+    return k * np.sqrt(var)
+
+
+def best_order(tvu_m, depth_m) -> np.ndarray:
+    """The strictest IHO order each sounding meets: ``"exclusive"``, ``"special"``, ``"1a"``, ``"2"``,
+    ``"none"`` (TVU above order 2), or ``""`` where the TVU or the depth is unknown."""
+    tvu = np.asarray(tvu_m, float)
+    d = np.asarray(depth_m, float)
+    tvu, d = np.broadcast_arrays(tvu, d)
+    out = np.full(tvu.shape, "none", dtype=object)
+    met = np.zeros(tvu.shape, bool)
+    for name in ORDER_NAMES:
+        ok = ~met & (tvu <= allowed_tvu(d, name))
+        out[ok] = name
+        met |= ok
+    out[~(np.isfinite(tvu) & np.isfinite(d))] = ""
+    return out
+
+
+def order_shares(tvu_m, depth_m) -> dict:
+    """Share (0–1) of the soundings with a known TVU that meet each order (cumulative: meeting Special
+    counts for 1a and 2 as well), and how many had a known TVU.
+
+    Returns ``{"n": …, "exclusive": …, "special": …, "1a": …, "2": …}``; shares are None when n is 0.
+    """
+    tvu = np.asarray(tvu_m, float).ravel()
+    d = np.asarray(depth_m, float).ravel()
+    known = np.isfinite(tvu) & np.isfinite(d)
+    n = int(known.sum())
+    out: dict = {"n": n}
+    for name in ORDER_NAMES:
+        out[name] = round(float(np.mean(tvu[known] <= allowed_tvu(d[known], name))), 4) if n else None
+    return out
+
+
+def tide_sigma_from_pass_agreement(per_reach) -> float | None:
+    """1-σ tide uncertainty implied by the chart-datum height disagreement of two passes.
+
+    ``per_reach``: rows with ``mean_m`` and ``std_m`` of pass a − pass b per reach (``summary.json``'s
+    ``cd_height_pass_agreement.per_5km``). Both passes' CD heights carry their own tide error; if those are
+    independent with σ each, the difference has an RMS of √2·σ, so σ = RMS / √2. None without rows.
+    """
+    rows = [r for r in (per_reach or []) if r.get("mean_m") is not None]
+    if not rows:
+        return None
+    ms = np.array([float(r["mean_m"]) ** 2 + float(r.get("std_m") or 0.0) ** 2 for r in rows])
+    return float(np.sqrt(ms.mean()) / np.sqrt(2.0))
+
+
+def gnss_sigma_at(cfg, times) -> np.ndarray | None:
+    """1-σ GNSS height uncertainty (``sdu``, m) at ``times`` from the survey's RTKLIB ``.pos`` files.
+
+    With two antennas their ``sdu`` are averaged (their errors are largely common, so averaging the
+    heights does not shrink them by √2). NaN where no solution lies within ``gnss.max_gap_s``; None when the
+    survey has no ``.pos`` file (NMEA GGA carries no height uncertainty).
+    """
+    from . import timebase
+    from .io.ppk import read_pos
+
+    g = cfg["gnss"]
+    series = []
+    for key in ("port_pos", "starboard_pos"):
+        if g.get(key) is None:
+            continue
+        sol = read_pos(g[key])
+        t = timebase.apply_latency(sol.time, g["latency_s"])
+        order, _ = timebase.sort_unique(t)
+        sdu, _ok = timebase.interp_at(np.asarray(t)[order], np.asarray(sol.sdu, float)[order],
+                                      np.asarray(times, "datetime64[ns]"), g["max_gap_s"])
+        series.append(sdu)
+    if not series:
+        return None
+    stack = np.vstack(series)
+    count = np.isfinite(stack).sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(count > 0, np.nansum(stack, axis=0) / count, np.nan)
