@@ -19,6 +19,8 @@ typical day:
   riverdepth demo                                  simulate a survey day into demo-survey/ and process it
   riverdepth inspect raw/sounder.log               what is in a raw log before you process it
   riverdepth process survey.toml -o out/           reduce the day to chart datum; open out/survey.gpkg in QGIS
+  riverdepth grid out/ --cell 5                    redo the bed surface (bed_surface.tif, contours) at 5 m cells
+  riverdepth report out/                           redo out/report.html (open it in a browser)
   riverdepth centreline fit raw/*.pos -o cl.gpkg   fit a centreline to the tracks
   riverdepth chainage cl.gpkg --points pts.csv     chainage and offset of points
 

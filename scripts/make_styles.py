@@ -1,0 +1,270 @@
+"""Write the QGIS default styles (riverdepth/styles/*.qml) with PyQGIS, from riverdepth.styles' classes.
+
+    QT_QPA_PLATFORM=offscreen /usr/bin/python3 scripts/make_styles.py
+
+Needs the system Python with QGIS (Debian: apt-get install qgis python3-qgis). The QML files are package
+data: riverdepth writes them into survey.gpkg's layer_styles table and beside bed_surface.tif.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+from qgis.core import (  # noqa: E402
+    QgsApplication, QgsCategorizedSymbolRenderer, QgsColorRampShader, QgsFillSymbol, QgsLineSymbol,
+    QgsMapLayer, QgsMarkerSymbol, QgsPalLayerSettings, QgsRasterLayer, QgsRasterShader, QgsRendererCategory,
+    QgsRuleBasedRenderer, QgsSingleBandPseudoColorRenderer, QgsTextBufferSettings,
+    QgsTextFormat, QgsVectorLayer, QgsVectorLayerSimpleLabeling, QgsLinePatternFillSymbolLayer,
+    QgsSimpleLineSymbolLayer, QgsLabeling)
+from qgis.PyQt.QtGui import QColor, QFont  # noqa: E402
+
+from riverdepth.styles import DEPTH_BOUNDS, DEPTH_COLOURS, DEPTH_LABELS, PASS_COLOURS  # noqa: E402
+
+OUT = ROOT / "riverdepth" / "styles"
+CATEGORIES = QgsMapLayer.Symbology | QgsMapLayer.Labeling | QgsMapLayer.Rendering
+
+
+def text_format(size=8.0, colour="#202020", bold=False, buffer=True):
+    fmt = QgsTextFormat()
+    font = QFont("DejaVu Sans")
+    font.setBold(bold)
+    fmt.setFont(font)
+    fmt.setSize(size)
+    fmt.setColor(QColor(colour))
+    if buffer:
+        b = QgsTextBufferSettings()
+        b.setEnabled(True)
+        b.setSize(0.8)
+        b.setColor(QColor("white"))
+        fmt.setBuffer(b)
+    return fmt
+
+
+def point_labels(field, size=8.0, colour="#202020", bold=False, expression=False, dist=1.5):
+    pal = QgsPalLayerSettings()
+    pal.fieldName = field
+    pal.isExpression = expression
+    pal.enabled = True
+    pal.placement = QgsPalLayerSettings.AroundPoint
+    pal.dist = dist
+    pal.setFormat(text_format(size, colour, bold))
+    return QgsVectorLayerSimpleLabeling(pal)
+
+
+def line_labels(field, size=7.5, colour="#202020", expression=False, curved=True, repeat=60.0):
+    pal = QgsPalLayerSettings()
+    pal.fieldName = field
+    pal.isExpression = expression
+    pal.enabled = True
+    pal.placement = QgsPalLayerSettings.Curved if curved else QgsPalLayerSettings.Line
+    pal.lineSettings().setPlacementFlags(QgsLabeling.LinePlacementFlag.OnLine)
+    pal.repeatDistance = repeat  # mm on the page (0: once per feature)
+    pal.setFormat(text_format(size, colour))
+    return QgsVectorLayerSimpleLabeling(pal)
+
+
+def memory(geom, fields, name):
+    spec = "&".join(f"field={n}:{t}" for n, t in fields)
+    return QgsVectorLayer(f"{geom}?crs=EPSG:32750&{spec}", name, "memory")
+
+
+def save(layer, name):
+    path = OUT / f"{name}.qml"
+    msg, ok = layer.saveNamedStyle(str(path), categories=CATEGORIES)
+    if not ok:
+        raise SystemExit(f"{name}: {msg}")
+    print("wrote", path.relative_to(ROOT))
+
+
+def depth_rules(field, make_symbol):
+    """Rules per depth class (lower bound inclusive)."""
+    rules = []
+    for (lo, hi), colour, label in zip(zip(DEPTH_BOUNDS[:-1], DEPTH_BOUNDS[1:]), DEPTH_COLOURS, DEPTH_LABELS):
+        if lo == DEPTH_BOUNDS[0]:
+            flt = f'"{field}" < {hi:g}'
+        elif hi == DEPTH_BOUNDS[-1]:
+            flt = f'"{field}" >= {lo:g}'
+        else:
+            flt = f'"{field}" >= {lo:g} AND "{field}" < {hi:g}'
+        rules.append(QgsRuleBasedRenderer.Rule(make_symbol(colour), 0, 0, flt, label))
+    return rules
+
+
+def soundings():
+    layer = memory("Point", [("depth_cd_m", "double"), ("accepted", "integer"), ("qc_flag_names", "string")],
+                   "soundings")
+    root = QgsRuleBasedRenderer.Rule(None)
+    used = QgsRuleBasedRenderer.Rule(None, 0, 0, '"accepted" = 1', "accepted: depth below chart datum")
+    # a thin dark rim keeps the soundings visible over the bed surface, which uses the same colours
+    for r in depth_rules("depth_cd_m", lambda c: QgsMarkerSymbol.createSimple(
+            {"name": "circle", "color": c, "size": "1.1", "outline_style": "solid", "outline_color": "40,40,40,160",
+             "outline_width": "0.1"})):
+        used.appendChild(r)
+    root.appendChild(used)
+    flagged = QgsRuleBasedRenderer.Rule(
+        QgsMarkerSymbol.createSimple({"name": "cross2", "color": "#808080", "size": "1.4", "outline_color": "#808080",
+                                      "outline_width": "0.2"}), 0, 0, '"accepted" = 0 OR "accepted" IS NULL',
+        "flagged, not used (see qc_flag_names)")
+    root.appendChild(flagged)
+    layer.setRenderer(QgsRuleBasedRenderer(root))
+    save(layer, "soundings")
+
+
+def track():
+    layer = memory("LineString", [("pass", "integer"), ("pass_name", "string")], "track")
+    cats = []
+    for i, c in enumerate(PASS_COLOURS, start=1):
+        sym = QgsLineSymbol.createSimple({"line_color": c, "line_width": "0.5", "capstyle": "round"})
+        cats.append(QgsRendererCategory(i, sym, f"pass {i}"))
+    other = QgsLineSymbol.createSimple({"line_color": "#404040", "line_width": "0.5"})
+    cats.append(QgsRendererCategory(None, other, "other passes"))
+    layer.setRenderer(QgsCategorizedSymbolRenderer("pass", cats))
+    layer.setLabeling(line_labels("pass_name", size=8, colour="#303030", curved=False, repeat=250.0))
+    layer.setLabelsEnabled(True)
+    save(layer, "track")
+
+
+def centreline():
+    layer = memory("LineString", [("name", "string")], "centreline")
+    sym = QgsLineSymbol.createSimple({"line_color": "#1b4f8a", "line_width": "0.4", "line_style": "dash"})
+    layer.renderer().setSymbol(sym)
+    save(layer, "centreline")
+
+
+def stations():
+    layer = memory("Point", [("label", "string"), ("chainage_m", "double")], "stations")
+    sym = QgsMarkerSymbol.createSimple({"name": "square", "color": "#ffffff", "size": "1.8",
+                                        "outline_color": "#1b4f8a", "outline_width": "0.35"})
+    layer.renderer().setSymbol(sym)
+    layer.setLabeling(point_labels("label", size=8, colour="#1b4f8a", bold=True))
+    layer.setLabelsEnabled(True)
+    save(layer, "stations")
+
+
+def gauges():
+    layer = memory("Point", [("name", "string")], "gauges")
+    sym = QgsMarkerSymbol.createSimple({"name": "triangle", "color": "#e31a1c", "size": "3.2",
+                                        "outline_color": "#000000", "outline_width": "0.3"})
+    layer.renderer().setSymbol(sym)
+    layer.setLabeling(point_labels("name", size=9, colour="#a00000", bold=True, dist=2.0))
+    layer.setLabelsEnabled(True)
+    save(layer, "gauges")
+
+
+def landmarks():
+    layer = memory("Point", [("name", "string"), ("kind", "string")], "landmarks")
+    sym = QgsMarkerSymbol.createSimple({"name": "star", "color": "#ff7f00", "size": "3.4",
+                                        "outline_color": "#000000", "outline_width": "0.3"})
+    layer.renderer().setSymbol(sym)
+    layer.setLabeling(point_labels("name", size=8.5, colour="#8a4500", bold=True, dist=2.0))
+    layer.setLabelsEnabled(True)
+    save(layer, "landmarks")
+
+
+def cross_sections():
+    layer = memory("LineString", [("label", "string")], "cross_sections")
+    sym = QgsLineSymbol.createSimple({"line_color": "#000000", "line_width": "0.35", "line_style": "dash dot"})
+    layer.renderer().setSymbol(sym)
+    layer.setLabeling(line_labels("label", size=8, colour="#000000", curved=False))
+    layer.setLabelsEnabled(True)
+    save(layer, "cross_sections")
+
+
+def contours():
+    layer = memory("LineString", [("depth_m", "double")], "contours")
+    root = QgsRuleBasedRenderer.Rule(None)
+    root.appendChild(QgsRuleBasedRenderer.Rule(QgsLineSymbol.createSimple(
+        {"line_color": "#2b3a55", "line_width": "0.45"}), 0, 0, '"depth_m" % 5 = 0', "every 5 m"))
+    root.appendChild(QgsRuleBasedRenderer.Rule(QgsLineSymbol.createSimple(
+        {"line_color": "#4a5a78", "line_width": "0.18"}), 0, 0, "ELSE", "every 1 m"))
+    layer.setRenderer(QgsRuleBasedRenderer(root))
+    layer.setLabeling(line_labels("format_number(\"depth_m\", 0) || ' m'", size=6.5, colour="#2b3a55",
+                                  expression=True))
+    layer.setLabelsEnabled(True)
+    save(layer, "contours")
+
+
+def coverage():
+    layer = memory("Polygon", [("kind", "string")], "coverage")
+    # outlines and hatching only: a fill would tint the bed surface underneath
+    surveyed = QgsFillSymbol.createSimple({"style": "no", "outline_color": "#2e7d32", "outline_width": "0.3",
+                                           "outline_style": "dash"})
+    hatched = QgsFillSymbol()
+    hatched.deleteSymbolLayer(0)
+    pattern = QgsLinePatternFillSymbolLayer()
+    pattern.setLineAngle(45)
+    pattern.setDistance(2.5)
+    pattern.setLineWidth(0.12)
+    pattern.setColor(QColor(90, 90, 90, 150))
+    hatched.appendSymbolLayer(pattern)
+    outline = QgsSimpleLineSymbolLayer(QColor("#7f7f7f"), 0.2)
+    hatched.appendSymbolLayer(outline)
+    cats = [QgsRendererCategory("surveyed", surveyed, "surveyed corridor"),
+            QgsRendererCategory("interpolated", hatched, "interpolated between passes")]
+    layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
+    save(layer, "coverage")
+
+
+def nearest_approach():
+    layer = memory("LineString", [("target", "string"), ("pass_name", "string"), ("distance_m", "double"),
+                                  ("at_pass_end", "integer")], "nearest_approach")
+    sym = QgsLineSymbol.createSimple({"line_color": "#ff7f00", "line_width": "0.35", "line_style": "dot"})
+    layer.renderer().setSymbol(sym)
+    layer.setLabeling(line_labels("format_number(\"distance_m\", 0) || ' m'", size=7, colour="#8a4500",
+                                  expression=True, curved=False))
+    layer.setLabelsEnabled(True)
+    save(layer, "nearest_approach")
+
+
+def bed_surface():
+    from osgeo import gdal
+
+    tmp = Path(tempfile.mkdtemp()) / "dummy.tif"
+    ds = gdal.GetDriverByName("GTiff").Create(str(tmp), 4, 4, 6, gdal.GDT_Float32)
+    ds.SetGeoTransform((0, 10, 0, 40, 0, -10))
+    for i in range(1, 7):
+        ds.GetRasterBand(i).Fill(5.0)
+        ds.GetRasterBand(i).SetNoDataValue(-9999.0)
+    ds = None
+    layer = QgsRasterLayer(str(tmp), "bed_surface")
+    ramp = QgsColorRampShader()
+    ramp.setColorRampType(QgsColorRampShader.Discrete)
+    items = []
+    for hi, colour, label in zip(DEPTH_BOUNDS[1:], DEPTH_COLOURS, DEPTH_LABELS):
+        value = float("inf") if hi == DEPTH_BOUNDS[-1] else hi
+        items.append(QgsColorRampShader.ColorRampItem(value, QColor(colour), label))
+    ramp.setColorRampItemList(items)
+    ramp.setMinimumValue(DEPTH_BOUNDS[1])
+    ramp.setMaximumValue(DEPTH_BOUNDS[-2])
+    shader = QgsRasterShader()
+    shader.setRasterShaderFunction(ramp)
+    renderer = QgsSingleBandPseudoColorRenderer(layer.dataProvider(), 1, shader)
+    renderer.setClassificationMin(DEPTH_BOUNDS[1])
+    renderer.setClassificationMax(DEPTH_BOUNDS[-2])
+    renderer.setOpacity(0.9)
+    layer.setRenderer(renderer)
+    save(layer, "bed_surface")
+
+
+def main() -> int:
+    QgsApplication.setPrefixPath("/usr", True)
+    app = QgsApplication([], False)
+    app.initQgis()
+    try:
+        for make in (soundings, track, centreline, stations, gauges, landmarks, cross_sections, contours, coverage,
+                     nearest_approach, bed_surface):
+            make()
+    finally:
+        app.exitQgis()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
