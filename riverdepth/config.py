@@ -29,7 +29,7 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
     "vessel": {
         "port_antenna": (_VEC3, (0.0, 0.0, 0.0)), "starboard_antenna": (_VEC3, None),
         "transducer": (_VEC3, REQUIRED), "waterline_z": (_FLOAT, 0.0),
-        "squat_coefficient": (_FLOAT, 0.0), "pitch_deg": (_FLOAT, 0.0),
+        "squat_coefficient": (_FLOAT, 0.0), "pitch_deg": (_FLOAT, 0.0), "heave_sigma_m": (_FLOAT, 0.02),
     },
     "centreline": {"file": (_PATH, None), "layer": (_STR, None), "reverse": ("boolean", False),
                    "fit_spacing_m": (_FLOAT, 50.0), "fit_smooth_m": (_FLOAT, 1000.0), "mouth": (_STR, None),

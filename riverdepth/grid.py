@@ -35,9 +35,8 @@ import pandas as pd
 
 from . import qc
 from .errors import ConfigError
-from .qc import REJECTING
+from .qc import HEIGHT_REJECTING, REJECTING
 
-HEIGHT_REJECTING = getattr(qc, "HEIGHT_REJECTING", 0)  # flags that leave a sounding without a usable GNSS height
 
 __all__ = ["GridParams", "BedGrid", "Variogram", "accepted_soundings", "decimate", "fit_variogram", "krige", "grid_soundings",
            "contour_lines", "coverage_polygons", "cross_section_lines", "sample_sections", "default_sections",
@@ -351,7 +350,8 @@ def _envelope_polygon(centreline, s, n, pad_along: float, pad_across: float, cel
 def accepted_soundings(soundings: pd.DataFrame) -> pd.DataFrame:
     """Soundings usable for the surface: positioned, a finite depth below CD, no rejecting flag."""
     f = soundings["qc_flags"].to_numpy().astype(np.int64)
-    ok = ((f & int(REJECTING)) == 0) & np.isfinite(soundings["depth_cd_m"].to_numpy(float))
+    accepted = soundings["accepted"].to_numpy(bool) if "accepted" in soundings else (f & int(REJECTING)) == 0
+    ok = accepted & np.isfinite(soundings["depth_cd_m"].to_numpy(float))
     ok &= np.isfinite(soundings["x"].to_numpy(float)) & np.isfinite(soundings["y"].to_numpy(float))
     return soundings[ok]
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import calibrate, motion, qc, timebase
+from . import calibrate, motion, qc, timebase, uncertainty
 from .centreline import Centreline
 from .config import SurveyConfig, load_config
 from .errors import CentrelineError, ConfigError, InputFormatError, RiverdepthError, TideError
@@ -146,7 +146,7 @@ def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
                                    f"{sol.malformed_count} malformed lines{first}); expected an RTKLIB llh .pos file")
         flags = qc.gnss_quality(sol.q, sol.ns, sol.sdu, sdn=sol.sdn, sde=sol.sde, system="rtklib", **limits)
         antennas[name] = {"time": timebase.apply_latency(sol.time, g["latency_s"]), "lat": sol.lat, "lon": sol.lon,
-                          "height": sol.height, "flags": flags}
+                          "height": sol.height, "flags": flags, "sdu": np.asarray(sol.sdu, float)}
         accounting[name] = {"file": str(g[key]), "epochs": int(len(sol.time)), "time_system": sol.time_system,
                             "q_counts": {int(k): int(v) for k, v in zip(*np.unique(sol.q, return_counts=True))},
                             "malformed_lines": int(sol.malformed_count),
@@ -157,7 +157,7 @@ def load_gnss(cfg: SurveyConfig) -> tuple[dict, dict]:
         f = nm.fixes
         flags = qc.gnss_quality(f.quality, f.n_sats, None, hdop=f.hdop, system="gga", **limits)
         antennas["port"] = {"time": timebase.apply_latency(f.time, g["latency_s"]), "lat": f.lat, "lon": f.lon,
-                            "height": f.alt_msl + f.geoid_sep, "flags": flags}
+                            "height": f.alt_msl + f.geoid_sep, "flags": flags, "sdu": np.full(len(f.lat), np.nan)}
         accounting["port"] = {"file": str(g["nmea"]), "epochs": int(len(f.lat)), "time_system": "UTC (NMEA)",
                               "fix_quality_counts": {int(k): int(v) for k, v in zip(*np.unique(f.quality, return_counts=True))},
                               "lines_reconcile": bool(nm.reconcile())}
@@ -176,12 +176,13 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
     course over ground stands in for heading where positions are poor; heave is taken only from good heights.
     """
     v = cfg["vessel"]
-    enu, eflags = {}, {}
+    enu, eflags, esdu = {}, {}, {}
     for name, a in antennas.items():
         order, _ = timebase.sort_unique(a["time"])
         x, y = projector.forward(a["lon"][order], a["lat"][order])
         enu[name] = (np.asarray(a["time"])[order], np.column_stack([x, y, np.asarray(a["height"], float)[order]]))
         eflags[name] = np.asarray(a["flags"], np.int64)[order]
+        esdu[name] = np.asarray(a["sdu"], float)[order]
     t_p, p = enu["port"]
     pitch = v["pitch_deg"]
     if "starboard" in enu:
@@ -190,9 +191,10 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
         t = common.astype("datetime64[ns]")
         p, s = p[ip], s[is_]
         flags = eflags["port"][ip] | eflags["starboard"][is_]
+        sdu = 0.5 * (esdu["port"][ip] + esdu["starboard"][is_])  # largely common errors: no √2 gain
         heading, roll = motion.attitude_from_antennas(p, s, v["port_antenna"], v["starboard_antenna"])
     else:
-        t, flags = t_p, eflags["port"]
+        t, flags, sdu = t_p, eflags["port"], esdu["port"]
         heading, roll = np.full(len(t), np.nan), np.zeros(len(t))
     if len(t) < 2:
         raise InputFormatError("fewer than 2 GNSS epochs with positions: cannot position the survey")
@@ -215,7 +217,7 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
         "time": t, "x": rp[:, 0], "y": rp[:, 1], "height": rp[:, 2], "heading_deg": heading, "roll_deg": roll,
         "heave_m": motion.heave_from_height(ts, good_height),
         "speed_ms": motion.speed_over_ground(ts, rp[:, 0], rp[:, 1]),
-        "course_deg": course, "gnss_flags": flags,
+        "course_deg": course, "gnss_flags": flags, "sdu_m": sdu,
     })
 
 
@@ -230,10 +232,10 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     t_src, t_q = epochs.time.to_numpy(), pings.time.to_numpy()
     hor, ok = timebase.interp_at(t_src, epochs[["x", "y", "roll_deg", "speed_ms"]].to_numpy(), t_q, max_gap,
                                  method="cubic")
-    vert, _ = timebase.interp_at(t_src, epochs[["height", "heave_m"]].to_numpy(), t_q, max_gap, method="cubic")
+    vert, _ = timebase.interp_at(t_src, epochs[["height", "heave_m", "sdu_m"]].to_numpy(), t_q, max_gap, method="cubic")
     heading, ok_h = timebase.interp_angle_deg(t_src, epochs.heading_deg.to_numpy(), t_q, max_gap, method="cubic")
     rp_x, rp_y, roll, speed = hor.T
-    rp_h, heave = vert.T
+    rp_h, heave, sdu = vert.T
     gnss_flags = qc.flags_at(t_src, epochs.gnss_flags.to_numpy(), t_q)
     # short gaps beyond max_gap_s: carried forward from the last epoch's speed and course, flagged
     bridge = ~(ok & ok_h) & ~np.isnat(t_q)
@@ -256,6 +258,7 @@ def position_pings(cfg: SurveyConfig, pings: pd.DataFrame, epochs: pd.DataFrame)
     out["transducer_draft_m"] = transducer_draft(lever[:, 2], np.nan_to_num(heave), out["squat_m"].to_numpy(),
                                                  v["waterline_z"])
     out["positioned"] = ok & ok_h
+    out["gnss_sdu_m"] = sdu
     out["gnss_flags"] = np.where(out["positioned"], gnss_flags, 0)
     return out
 
@@ -450,6 +453,26 @@ def latency_check(cfg: SurveyConfig, sound: pd.DataFrame, flags, rejecting: int)
     return out
 
 
+def sounding_tvu(cfg: SurveyConfig, sound: pd.DataFrame, *, two_antennas: bool) -> np.ndarray:
+    """Estimated TVU (m, 95 %) per sounding from its parts (1σ each, in quadrature).
+
+    Sounder 0.03 m ⊕ 0.1 % of depth; GNSS height ``sdu`` of the .pos (it moves the heave and, in GNSS mode,
+    the surface); the tide's own uncertainty; heave residual ``vessel.heave_sigma_m``; and roll: with two
+    antennas the roll error σφ ≈ √2·sdu / baseline moves a transducer ``y`` off the centre line by y·σφ.
+    """
+    v = cfg["vessel"]
+    sdu = sound.gnss_sdu_m.to_numpy()
+    gnss = np.where(np.isfinite(sdu), sdu, 0.0)
+    roll = np.zeros(len(sound))
+    if two_antennas:
+        base = float(np.linalg.norm(np.subtract(v["starboard_antenna"], v["port_antenna"])))
+        lever_y = abs(v["transducer"][1] - 0.5 * (v["starboard_antenna"][1] + v["port_antenna"][1]))
+        roll = lever_y * np.sqrt(2.0) * gnss / base
+    heave = np.full(len(sound), v["heave_sigma_m"])
+    return uncertainty.estimate_tvu(sound.depth_cd_m.to_numpy(), gnss_sigma_m=gnss,
+                                    tide_sigma_m=sound.tide_uncertainty_m.to_numpy(), other_sigma_m=(roll, heave))
+
+
 def rejecting_flags(ppk: bool) -> int:
     """Flags that keep a sounding out of the products; among PPK solutions a single-point fix is metres off."""
     return int(qc.REJECTING | (Flag.GNSS_SINGLE if ppk else 0))
@@ -574,6 +597,9 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     sound["qc_flags"] = flags
     sound["qc_flag_names"] = qc.flag_names(flags)
     good = (flags & rejecting) == 0
+    sound["accepted"] = good
+    sound["tvu_m"] = sounding_tvu(cfg, sound, two_antennas="starboard" in antennas)
+    sound["iho_order"] = uncertainty.best_order(sound.tvu_m.to_numpy(), sound.depth_cd_m.to_numpy())
     bin_m = cfg["qc"]["profile_bin_m"]
     profile = bin_by_chainage(s[good], red["depth_cd_m"][good], sound.pass_name.to_numpy()[good], bin_m, name="depth_cd_m")
     cd_ok = good & ((flags & (Flag.STOPPED | qc.HEIGHT_REJECTING)) == 0)
@@ -599,6 +625,16 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
                                          "max": _round(np.nanmax(tide_sigma[good])) if good.any() else None}}
     if from_tables is not None and from_gnss is not None:
         summary["reduction_comparison"] = compare_reductions(from_tables, from_gnss, s, good)
+    def med(col):
+        return _round(np.nanmedian(sound[col].to_numpy()[good])) if good.any() else None
+
+    summary["tvu_components"] = {
+        "source": "riverdepth.pipeline.sounding_tvu (95 %: 1.96 × the 1σ parts in quadrature)",
+        "sounder": "0.03 m ⊕ 0.1 % of depth (1σ)",
+        "gnss": f"sdu of the GNSS solutions, median {med('gnss_sdu_m')} m (1σ)",
+        "tide": f"tide uncertainty of the tide stage, median {med('tide_uncertainty_m')} m (1σ)",
+        "roll": "transducer athwartship lever arm × √2·sdu / antenna baseline (1σ)",
+        "heave": f"vessel.heave_sigma_m = {cfg['vessel']['heave_sigma_m']} m (1σ)", "k": 1.96}
     if cfg["qc"]["estimate_latency"]:
         summary["sounder_latency"] = latency_check(cfg, sound, flags, rejecting)
     if cfg["truth"]["dir"] is not None:

@@ -143,7 +143,7 @@ def sounding_tvu(result) -> tuple[np.ndarray, dict]:
     s = result.soundings
     depth = s["depth_cd_m"].to_numpy(float)
     if "tvu_m" in s and np.isfinite(s["tvu_m"].to_numpy(float)).any():
-        return s["tvu_m"].to_numpy(float), {"source": "tvu_m of the pipeline"}
+        return s["tvu_m"].to_numpy(float), result.summary.get("tvu_components", {"source": "tvu_m of the pipeline"})
     info = {"source": "riverdepth.uncertainty.estimate_tvu", "sounder": "0.03 m ⊕ 0.1 % of depth (1σ)",
             "k": 1.96}
     gnss = None
@@ -178,7 +178,8 @@ def _soundings_frame(result, tvu) -> pd.DataFrame:
 
     s = result.soundings
     flags = s["qc_flags"].to_numpy().astype(np.int64)
-    extra = {"accepted": ((flags & int(REJECTING)) == 0).astype(np.int8), "tvu_m": np.round(tvu, 4),
+    accepted = s["accepted"].to_numpy(bool) if "accepted" in s else (flags & int(REJECTING)) == 0
+    extra = {"accepted": accepted.astype(np.int8), "tvu_m": np.round(tvu, 4),
              "iho_order": best_order(tvu, s["depth_cd_m"].to_numpy(float))}
     cols = {}
     for c in sounding_columns:
@@ -447,7 +448,7 @@ def _grid_figures(paths: dict, fig_dir: Path, grid, grid_layers, profiles, sound
                            else [])
     _run_figure(paths, f, "cross_sections", plots.plot_cross_sections, profiles, fig_dir / FIGURES["cross_sections"],
                 soundings=near, title=f"{title}: cross-sections looking downstream")
-    acc = soundings[(soundings["qc_flags"].to_numpy().astype(np.int64) & int(REJECTING)) == 0]
+    acc = soundings[soundings["accepted"].to_numpy().astype(bool)]
     _run_figure(paths, f, "bed_map", plots.plot_bed_map, grid, fig_dir / FIGURES["bed_map"], soundings=acc,
                 contours=grid_layers.get("contours"), sections=sections, centreline=centreline, convergence_deg=conv,
                 crs_name=crs_name)

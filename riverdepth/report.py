@@ -261,7 +261,7 @@ def render_report(outdir, summary: dict) -> str:
         v = iho.get(key)
         bar = f"<span class='bar' style='width:{int(round((v or 0) * 240))}px'></span>" if v is not None else ""
         order_rows.append([label, bar + (f"{v:.1%}" if v is not None else "–")])
-    labels = {"sounder": "echo sounder", "gnss": "GNSS height", "tide": "tide"}
+    labels = {"sounder": "echo sounder", "gnss": "GNSS height", "tide": "tide", "roll": "roll", "heave": "heave"}
     comp = "".join(f"<li>{labels[k]}: {_e(tvu[k])}</li>" for k in labels if k in tvu)
     check = ""
     if ag.get("per_5km"):

@@ -64,16 +64,17 @@ def sounder_sigma(depth_m, a: float = 0.03, b: float = 0.001) -> np.ndarray:
     return np.sqrt(a * a + (b * d) ** 2)
 
 
-def estimate_tvu(depth_m, *, gnss_sigma_m=None, tide_sigma_m=None, sounder_a: float = 0.03,
+def estimate_tvu(depth_m, *, gnss_sigma_m=None, tide_sigma_m=None, other_sigma_m=(), sounder_a: float = 0.03,
                  sounder_b: float = 0.001, k: float = K95) -> np.ndarray:
     """Estimated TVU (m, at the 95 % level by default) of soundings at depth ``depth_m``.
 
-    Components are 1-σ, independent, combined in quadrature and multiplied by ``k``. ``None`` leaves a
-    component out; NaN in a given component makes that sounding's TVU NaN (unknown, not zero).
+    Components are 1-σ, independent, combined in quadrature and multiplied by ``k``; ``other_sigma_m`` adds
+    more (roll, heave, …). ``None`` leaves a component out; NaN in a given component makes that sounding's
+    TVU NaN (unknown, not zero).
     """
     d = np.asarray(depth_m, float)
     var = sounder_sigma(d, sounder_a, sounder_b) ** 2
-    for comp in (gnss_sigma_m, tide_sigma_m):
+    for comp in (gnss_sigma_m, tide_sigma_m, *other_sigma_m):
         if comp is not None:
             var = var + np.asarray(comp, float) ** 2
     return k * np.sqrt(var)
