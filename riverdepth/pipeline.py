@@ -409,6 +409,13 @@ def compare_reductions(tables, gnss, chainage, usable, reach_m: float = 5000.0) 
             "per_reach": per_reach}
 
 
+def _finite_stat(fn, values):
+    """``fn`` over the finite values, rounded; None when there are none."""
+    values = np.asarray(values, float)
+    values = values[np.isfinite(values)]
+    return _round(fn(values)) if values.size else None
+
+
 def _round(x, nd: int = 4):
     return None if x is None or not np.isfinite(x) else round(float(x), nd)
 
@@ -621,12 +628,13 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
                        "source": (str(cfg["tide"]["separation_model"]) if cfg["tide"]["mode"] == "gnss"
                                   else str(cfg["tide"]["tables"]) if tide is not None
                                   else f"constant {cfg['tide']['constant_level_m'] or 0.0} m"),
-                       "uncertainty_m": {"mean": _round(np.nanmean(tide_sigma[good])) if good.any() else None,
-                                         "max": _round(np.nanmax(tide_sigma[good])) if good.any() else None}}
+                       "uncertainty_m": {"mean": _finite_stat(np.mean, tide_sigma[good]),
+                                         "max": _finite_stat(np.max, tide_sigma[good])}}
     if from_tables is not None and from_gnss is not None:
         summary["reduction_comparison"] = compare_reductions(from_tables, from_gnss, s, good)
+
     def med(col):
-        return _round(np.nanmedian(sound[col].to_numpy()[good])) if good.any() else None
+        return _finite_stat(np.median, sound[col].to_numpy()[good])
 
     summary["tvu_components"] = {
         "source": "riverdepth.pipeline.sounding_tvu (95 %: 1.96 × the 1σ parts in quadrature)",
