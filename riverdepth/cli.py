@@ -119,6 +119,7 @@ def cmd_demo(args) -> int:
             print(line)
         print(f"simulated in {t1 - t0:.1f} s, processed in {t2 - t1:.1f} s")
         print(f"raw logs, tide tables and survey.toml: {folder}/   products: {out}/")
+        print(f"look: {out / 'report.html'} in a browser; {out / 'survey.gpkg'} and {out / 'bed_surface.tif'} in QGIS")
         print(f"next: riverdepth inspect {folder / 'raw' / 'sounder.log'}   |   "
               f"riverdepth process {folder / 'survey.toml'} -o out/")
     return 0

@@ -59,7 +59,9 @@ class _Stages:
         if enabled:
             from tqdm.auto import tqdm
 
-            self._bar = tqdm(total=len(names), unit="stage", bar_format="{l_bar}{bar:20}| {n}/{total} {postfix}")
+            # disable=None: no bar when stderr is not a terminal (CI logs, pipes)
+            self._bar = tqdm(total=len(names), unit="stage", disable=None,
+                             bar_format="{l_bar}{bar:20}| {n}/{total} {postfix}")
         self.timings: dict[str, float] = {}
         self._t0 = None
         self._name = None
