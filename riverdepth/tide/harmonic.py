@@ -23,9 +23,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputFileError, InputFormatError, TideError
+from ..errors import TideError
 from ..io.atomic import atomic_write_text
-from .sources import Events, GaugeSource, find_extremes, to_ns, to_seconds
+from .sources import Events, GaugeSource, find_extremes, read_json_document, to_ns, to_seconds
 
 __all__ = ["HarmonicSource", "EQUILIBRIUM_INFERENCE"]
 
@@ -146,14 +146,7 @@ class HarmonicSource(GaugeSource):
     @classmethod
     def load(cls, path, **kw) -> "HarmonicSource":
         path = Path(path)
-        try:
-            d = json.loads(path.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise InputFileError(f"{path}: cannot open harmonic constants ({exc.strerror})") from None
-        except json.JSONDecodeError as exc:
-            raise InputFormatError(f"{path}: not JSON ({exc})") from None
-        if not isinstance(d, dict) or d.get("format") != "riverdepth harmonic constants":
-            raise InputFormatError(f"{path}: not riverdepth harmonic constants (written by HarmonicSource.save)")
+        d = read_json_document(path, "riverdepth harmonic constants", "harmonic constants", "HarmonicSource.save")
         _utide()
         analysed = None if d.get("analysed") is None else tuple(np.datetime64(x, "ns") for x in d["analysed"])
         kw.setdefault("latitude_deg", d.get("latitude_deg", math.nan))

@@ -37,9 +37,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputFileError, InputFormatError, TideError
+from ..errors import InputFormatError, TideError
 from ..io.atomic import atomic_write_text
-from .sources import Events, TableSource, find_extremes, interval_index, is_high, to_seconds
+from .sources import Events, TableSource, find_extremes, interval_index, is_high, read_json_document, to_seconds
 
 __all__ = ["ShapeModel", "ShapeSource", "learn_shape", "table_events_over", "PHASES"]
 
@@ -239,14 +239,8 @@ class ShapeModel:
     @classmethod
     def load(cls, path) -> "ShapeModel":
         path = Path(path)
-        try:
-            d = json.loads(path.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise InputFileError(f"{path}: cannot open shape model ({exc.strerror})") from None
-        except json.JSONDecodeError as exc:
-            raise InputFormatError(f"{path}: not JSON ({exc})") from None
-        if not isinstance(d, dict) or d.get("format") != "riverdepth shape model":
-            raise InputFormatError(f"{path}: not a riverdepth shape model (written by ShapeModel.save)")
+        d = read_json_document(path, "riverdepth shape model", "shape model", "ShapeModel.save",
+                               expected="a riverdepth shape model")
         try:
             phases = {k: (None if v is None else PhaseFit(np.asarray(v["beta"], float), int(v["n_halfwaves"]),
                                                          float(v["cv_rms_m"]), float(v["rms_m"]),

@@ -26,13 +26,15 @@ Internally times are float seconds since 1970-01-01 UTC (0.2 µs resolution in t
 
 from __future__ import annotations
 
+import json
 import math
 import warnings
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import RiverdepthWarning, TideError
+from ..errors import InputFileError, InputFormatError, RiverdepthWarning, TideError
 from ..io.tides import Gauge
 from .halfwave import _sine_halfwave, as_utc_ns
 
@@ -49,6 +51,20 @@ LOW_KINDS = ("LW", "LW1", "LW2")
 DEFAULT_SIGMA_M = {"tables_range_fraction": 0.05, "series": 0.02, "secondary_extra": 0.10, "constant": 0.05}
 
 _NS = 1e9
+
+
+def read_json_document(path, fmt: str, what: str, writer: str, *, expected: str | None = None) -> dict:
+    """A JSON file written by riverdepth whose ``format`` field is ``fmt``; clear errors otherwise."""
+    path = Path(path)
+    try:
+        d = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputFileError(f"{path}: cannot open {what} ({exc.strerror})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputFormatError(f"{path}: not JSON ({exc})") from None
+    if not isinstance(d, dict) or d.get("format") != fmt:
+        raise InputFormatError(f"{path}: not {expected or fmt} (written by {writer})")
+    return d
 
 
 def to_seconds(t_ns) -> np.ndarray:
