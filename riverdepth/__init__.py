@@ -7,40 +7,35 @@ The public API, for scripts and notebooks::
     line = rd.Centreline.read("centreline.csv", "EPSG:32750")
     s, n, beyond = line.locate(x, y)
 
-Names are imported on first use, so ``import riverdepth`` stays quick for the CLI.
+The stages live in subpackages that import only downwards (see docs/architecture.md): ``io`` (readers and
+writers), ``position``, ``centreline``, ``soundings``, ``tide``, ``products`` and ``sim``; ``pipeline``
+runs them in order.
 """
-
-from importlib import import_module
 
 __version__ = "0.1.0"
 
-_API = {
-    "process": "pipeline", "SurveyResult": "pipeline",
-    "load_config": "config", "SurveyConfig": "config",
-    "Centreline": "centreline",
-    "RiverTide": "tide", "halfwave_level": "tide", "load_tide_source": "tide", "read_gauge_sources": "tide",
-    "SeparationModel": "separation", "read_separation": "separation",
-    "grid_soundings": "grid", "nearest_approach": "approach", "write_report": "report",
-    "estimate_latency": "calibrate", "sound_speed": "calibrate", "estimate_tvu": "uncertainty",
-    "best_order": "uncertainty",
-    "read_tide_tables": "io.tides", "Gauge": "io.tides",
-    "read_nmea": "io.nmea", "read_pos": "io.ppk",
-    "inspect_log": "inspect",
-    "Flag": "qc",
-    "simulate_day": "simulate", "SimConfig": "simulate",
-    "RiverdepthError": "errors",
-}
+from .errors import RiverdepthError
+from .config import SurveyConfig, load_config
+from .soundings.qc import Flag
+from .io.nmea import read_nmea
+from .io.ppk import read_pos
+from .io.tides import Gauge, read_tide_tables
+from .io.inspect import inspect_log
+from .centreline.line import Centreline
+from .tide import RiverTide, halfwave_level, load_tide_source, read_gauge_sources
+from .tide.separation import SeparationModel, read_separation
+from .soundings.calibrate import estimate_latency, sound_speed
+from .soundings.tvu import best_order, estimate_tvu
+from .products.grid import grid_soundings
+from .products.approach import nearest_approach
+from .products.report import write_report
+from .pipeline import SurveyResult, process
+from .sim import SimConfig, simulate_day
 
-__all__ = ["__version__", *_API]
-
-
-def __getattr__(name):
-    if name in _API:
-        value = getattr(import_module(f".{_API[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'riverdepth' has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(__all__)
+__all__ = [
+    "__version__", "RiverdepthError", "SurveyConfig", "load_config", "Flag", "read_nmea", "read_pos", "Gauge",
+    "read_tide_tables", "inspect_log", "Centreline", "RiverTide", "halfwave_level", "load_tide_source",
+    "read_gauge_sources", "SeparationModel", "read_separation", "estimate_latency", "sound_speed", "best_order",
+    "estimate_tvu", "grid_soundings", "nearest_approach", "write_report", "SurveyResult", "process", "SimConfig",
+    "simulate_day",
+]

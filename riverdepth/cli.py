@@ -71,7 +71,7 @@ def cmd_process(args) -> int:
 
 
 def cmd_grid(args) -> int:
-    from .products import regrid
+    from .products.writer import regrid
 
     overrides = {"cell_m": args.cell, "anisotropy": args.anisotropy, "corridor_across_m": args.corridor_across,
                  "corridor_along_m": args.corridor_along, "grid_extent": args.extent,
@@ -89,7 +89,7 @@ def cmd_grid(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from .products import rereport
+    from .products.writer import rereport
 
     path = rereport(args.folder)
     if not args.quiet:
@@ -99,8 +99,8 @@ def cmd_report(args) -> int:
 
 def cmd_demo(args) -> int:
     from .pipeline import process
-    from .products import check_outputs
-    from .simulate import SimConfig, simulate_day
+    from .products.writer import check_outputs
+    from .sim import SimConfig, simulate_day
 
     folder = Path(args.folder)
     out = folder / "out"
@@ -126,7 +126,7 @@ def cmd_demo(args) -> int:
 
 
 def cmd_inspect(args) -> int:
-    from .inspect import format_report, inspect_log
+    from .io.inspect import format_report, inspect_log
 
     reports = [inspect_log(path) for path in args.logs]
     if args.json:
@@ -137,7 +137,7 @@ def cmd_inspect(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from .simulate import SimConfig, simulate_day
+    from .sim import SimConfig, simulate_day
 
     folder = Path(args.folder)
     if (folder / "survey.toml").exists() and not args.overwrite:
@@ -149,7 +149,7 @@ def cmd_simulate(args) -> int:
 
 
 def _tide_source(args):
-    from .centreline import Centreline
+    from .centreline.line import Centreline
     from .tide import load_tide_source
 
     line = Centreline.read(args.centreline, "auto") if args.centreline else None
@@ -157,7 +157,7 @@ def _tide_source(args):
 
 
 def cmd_tide_level(args) -> int:
-    from .tide.report import level_at, resolve_place
+    from .tide.query import level_at, resolve_place
 
     src, line = _tide_source(args)
     info = level_at(src, resolve_place(src, args.chainage_km, args.at, centreline=line), args.time)
@@ -183,7 +183,7 @@ def cmd_tide_series(args) -> int:
 
     from .errors import OutputExistsError
     from .io.tides import write_series_csv
-    from .tide.report import parse_step, resolve_place, series_between
+    from .tide.query import parse_step, resolve_place, series_between
 
     src, line = _tide_source(args)
     place = resolve_place(src, args.chainage_km, args.at, centreline=line)
@@ -203,7 +203,7 @@ def cmd_tide_series(args) -> int:
 
 def cmd_tide_plot(args) -> int:
     from .errors import OutputExistsError
-    from .tide.report import plot_day, resolve_place
+    from .tide.query import plot_day, resolve_place
 
     src, line = _tide_source(args)
     places = [resolve_place(src, km, None, centreline=line) for km in args.chainage_km or []]
@@ -230,7 +230,7 @@ def _line_options(q) -> None:
 
 
 def _oriented(line, args):
-    from .centreline import parse_lat_lon
+    from .centreline.line import parse_lat_lon
     from .geodesy import Projector
 
     if args.mouth:
@@ -241,7 +241,7 @@ def _oriented(line, args):
 def cmd_centreline_fit(args) -> int:
     import numpy as np
 
-    from .centreline import Centreline
+    from .centreline.line import Centreline
     from .errors import OutputExistsError
     from .geodesy import Projector, resolve_crs
     from .io.vectors import read_track, write_centreline
@@ -279,7 +279,7 @@ def cmd_centreline_fit(args) -> int:
 
 
 def cmd_chainage(args) -> int:
-    from .centreline import Centreline
+    from .centreline.line import Centreline
     from .errors import OutputExistsError
     from .io.atomic import atomic_write_text
     from .io.vectors import locate_points, read_points

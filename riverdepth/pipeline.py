@@ -15,17 +15,18 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import calibrate, motion, qc, timebase, uncertainty
-from .centreline import Centreline
+from .soundings import calibrate, qc, tvu as uncertainty
+from .position import motion, timebase
+from .centreline.line import Centreline
 from .config import SurveyConfig, load_config
 from .errors import CentrelineError, ConfigError, InputFormatError, RiverdepthError, TideError
 from .geodesy import Projector, resolve_crs
 from .io.nmea import read_nmea
 from .io.ppk import read_pos
-from .profile import bin_by_chainage, pass_agreement
-from .qc import Flag
-from .reduce import reduce_soundings, transducer_draft
-from .separation import SeparationModel, build_separation, read_separation
+from .soundings.profile import bin_by_chainage, pass_agreement
+from .soundings.qc import Flag
+from .soundings.reduce import reduce_soundings, transducer_draft
+from .tide.separation import SeparationModel, build_separation, read_separation
 from .tide import GaugeSource, RiverTide, TideFlag, read_gauge_sources
 
 __all__ = ["process", "SurveyResult", "position_epochs"]
@@ -274,7 +275,7 @@ def load_centreline(cfg: SurveyConfig, crs, epochs: pd.DataFrame, gauges: list[G
     reaches the far end first) or, for a fitted line, the tide lag. Chainage in ``centreline.distance``
     metres (ground: at ``centreline.height_m``, default the median GNSS height of the waterline).
     """
-    from .centreline import parse_lat_lon
+    from .centreline.line import parse_lat_lon
 
     c = cfg["centreline"]
     kw = {"distance": c["distance"]}
@@ -523,7 +524,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     stage = _Stages(names, progress)
     t_start = _time.perf_counter()
     if outdir is not None:
-        from .products import check_outputs
+        from .products.writer import check_outputs
 
         check_outputs(outdir, overwrite=overwrite)
 
@@ -648,7 +649,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     if cfg["qc"]["estimate_latency"]:
         summary["sounder_latency"] = latency_check(cfg, sound, flags, rejecting)
     if cfg["truth"]["dir"] is not None:
-        from .truth import compare_with_truth
+        from .sim.truth import compare_with_truth
 
         summary["truth"] = compare_with_truth(cfg["truth"]["dir"], sound, flags, directions, rejecting)
 
@@ -657,7 +658,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     stage("products")
     summary["timings_s"] = stage.timings
     if outdir is not None:
-        from .products import write_products
+        from .products.writer import write_products
 
         summary["processing_time_s"] = round(_time.perf_counter() - t_start, 2)
         write_products(result, outdir, products=products)

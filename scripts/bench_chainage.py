@@ -23,8 +23,8 @@ import time
 import numpy as np
 import shapely
 
-from riverdepth.centreline import Centreline
-from riverdepth.centreline_index import segment_dist2
+from riverdepth.centreline.line import Centreline
+from riverdepth.centreline.index import segment_dist2
 
 CRS = "EPSG:32750"
 

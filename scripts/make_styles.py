@@ -1,4 +1,4 @@
-"""Write the QGIS default styles (riverdepth/styles/*.qml) with PyQGIS, from riverdepth.styles' classes.
+"""Write the QGIS default styles (riverdepth/products/styles/*.qml) with PyQGIS, from riverdepth.products.styles' classes.
 
     QT_QPA_PLATFORM=offscreen /usr/bin/python3 scripts/make_styles.py
 
@@ -25,9 +25,9 @@ from qgis.core import (  # noqa: E402
     QgsSimpleLineSymbolLayer, QgsLabeling)
 from qgis.PyQt.QtGui import QColor, QFont  # noqa: E402
 
-from riverdepth.styles import DEPTH_BOUNDS, DEPTH_COLOURS, DEPTH_LABELS, PASS_COLOURS  # noqa: E402
+from riverdepth.products.styles import DEPTH_BOUNDS, DEPTH_COLOURS, DEPTH_LABELS, PASS_COLOURS
 
-OUT = ROOT / "riverdepth" / "styles"
+OUT = ROOT / "riverdepth" / "products" / "styles"
 CATEGORIES = QgsMapLayer.Symbology | QgsMapLayer.Labeling | QgsMapLayer.Rendering
 
 

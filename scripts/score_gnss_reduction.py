@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from riverdepth.pipeline import process
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 
 def main(work: Path) -> None:

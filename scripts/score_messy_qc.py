@@ -1,4 +1,4 @@
-"""Score the QC filters of riverdepth.qc on a messy simulated day against the simulator's truth.
+"""Score the QC filters of riverdepth.soundings.qc on a messy simulated day against the simulator's truth.
 
     python scripts/score_messy_qc.py [FOLDER] [--short]
 
@@ -20,12 +20,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from riverdepth import qc, timebase
+from riverdepth.soundings import qc
+from riverdepth.position import timebase
 from riverdepth.io.ppk import read_pos
 from riverdepth.pipeline import process
-from riverdepth.qc import Flag
+from riverdepth.soundings.qc import Flag
 from riverdepth.sim.config import MESSY
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
              idle_end_s=60.0, outage_start_km=6.5, outage_minutes=3.0)

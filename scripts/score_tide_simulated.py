@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 
 from riverdepth.io.tides import read_series_file, read_tide_tables
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 from riverdepth.tide import HarmonicSource, RiverTide, SeriesSource, ShapeSource, TableSource, learn_shape
 
 

@@ -1,4 +1,4 @@
-"""Tests of riverdepth.approach: closest point of approach along a track, landmarks file."""
+"""Tests of riverdepth.products.approach: closest point of approach along a track, landmarks file."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from riverdepth.approach import APPROACH_COLUMNS, nearest_approach, pass_times, read_landmarks
+from riverdepth.products.approach import APPROACH_COLUMNS, nearest_approach, pass_times, read_landmarks
 from riverdepth.errors import InputFileError, InputFormatError
 
 T0 = np.datetime64("2026-03-14T00:00:00", "ns")

@@ -12,7 +12,7 @@ import shutil
 import pytest
 
 from riverdepth.cli import main
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 SHORT = SimConfig(start_km=5.0, turn_km=1.0, end_km=5.0, stop_km=3.0, stop_minutes=2.0, idle_start_s=30.0,
                   idle_end_s=30.0, outage_start_km=4.5, outage_minutes=1.0)

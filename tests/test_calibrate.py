@@ -1,4 +1,4 @@
-"""Tests for riverdepth.calibrate: sound speed (published check values), bar check, latency, dead reckoning."""
+"""Tests for riverdepth.soundings.calibrate: sound speed (published check values), bar check, latency, dead reckoning."""
 
 from __future__ import annotations
 
@@ -7,11 +7,11 @@ import warnings
 import numpy as np
 import pytest
 
-from riverdepth import calibrate, qc
+from riverdepth.soundings import calibrate, qc
 from riverdepth.config import load_config
 from riverdepth.errors import ConfigError
 from riverdepth.pipeline import process
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 T0 = np.datetime64("2026-03-14T00:00", "ns")
 # ~1.3 h near the mouth: waves (heave 0.15 m) and a sloping, duned bed; sounder latency 0.35 s

@@ -1,4 +1,4 @@
-"""Tests for riverdepth.centreline and riverdepth.io.vectors, against analytic answers."""
+"""Tests for riverdepth.centreline.line and riverdepth.io.vectors, against analytic answers."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import shapely
 from hypothesis import given, settings, strategies as st
 from pyproj import Geod
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.errors import CentrelineError, InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
 

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.cli import main
 from riverdepth.geodesy import Projector
 

@@ -1,12 +1,12 @@
-"""Tests for riverdepth.centreline_fit: centrelines fitted to survey tracks, against known true centrelines."""
+"""Tests for riverdepth.centreline.fit: centrelines fitted to survey tracks, against known true centrelines."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from riverdepth.centreline import Centreline
-from riverdepth.centreline_fit import split_passes
+from riverdepth.centreline.line import Centreline
+from riverdepth.centreline.fit import split_passes
 from riverdepth.errors import CentrelineError
 
 CRS = "EPSG:32750"
@@ -157,7 +157,7 @@ def sim_day():
     """The simulator's river and boat (1 Hz: down, a stop, U-turn, up) with a 2.2 km GNSS gap, and the fit."""
     from riverdepth.sim.boat import simulate_track
     from riverdepth.sim.river import River
-    from riverdepth.simulate import SimConfig
+    from riverdepth.sim import SimConfig
 
     cfg = SimConfig(sounder_hz=1.0)
     river = River(cfg)

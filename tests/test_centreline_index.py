@@ -1,4 +1,4 @@
-"""Tests for riverdepth.centreline_index: the grid-pyramid nearest segment equals brute force, ties included."""
+"""Tests for riverdepth.centreline.index: the grid-pyramid nearest segment equals brute force, ties included."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from hypothesis import example, given, settings, strategies as st
 
-import riverdepth.centreline_index as ci
-from riverdepth.centreline_index import SegmentIndex, segment_dist2
+import riverdepth.centreline.index as ci
+from riverdepth.centreline.index import SegmentIndex, segment_dist2
 
 
 def meander(n=3000, ds=10.0, a1=60.0, a2=25.0):

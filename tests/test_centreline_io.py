@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.errors import InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
 from riverdepth.io.vectors import locate_points, read_points, read_track, write_centreline

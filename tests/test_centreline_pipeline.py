@@ -30,7 +30,7 @@ def config(tmp_path, reverse_file=False, **centreline):
 
 def epochs_along():
     """A round trip along the river line at ±40 m (1 Hz positions), starting at the head end."""
-    from riverdepth.centreline import Centreline
+    from riverdepth.centreline.line import Centreline
 
     line = Centreline.from_lonlat(LON, LAT, CRS)
     c = np.arange(line.length - 50.0, 50.0, -4.0)

@@ -1,4 +1,4 @@
-"""Tests for riverdepth.centreline_skeleton: centrelines of river polygons and bank lines against known truths."""
+"""Tests for riverdepth.centreline.skeleton: centrelines of river polygons and bank lines against known truths."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import shapely
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.errors import CentrelineError
 
 CRS = "EPSG:32750"
@@ -16,7 +16,7 @@ CRS = "EPSG:32750"
 def sim_river():
     """The simulator's true river (55 km, width 900 → 450 m, a 300 m narrows) and its banks every 25 m."""
     from riverdepth.sim.river import River
-    from riverdepth.simulate import SimConfig
+    from riverdepth.sim import SimConfig
 
     river = River(SimConfig())
     s = np.arange(0.0, river.length_m + 1.0, 25.0)

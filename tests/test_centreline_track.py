@@ -1,11 +1,11 @@
-"""Tests for riverdepth.centreline_track: chainage along a track stays on the limb of a tight meander."""
+"""Tests for riverdepth.centreline.track: chainage along a track stays on the limb of a tight meander."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.errors import CentrelineError
 
 CRS = "EPSG:32750"

@@ -15,7 +15,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from riverdepth import qc, timebase
+from riverdepth.soundings import qc
+from riverdepth.position import timebase
 from riverdepth.errors import RiverdepthError
 from riverdepth.io.tides import read_tide_tables
 

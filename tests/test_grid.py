@@ -1,4 +1,4 @@
-"""Tests of riverdepth.grid: kriging in channel coordinates against analytic beds and the simulator's truth."""
+"""Tests of riverdepth.products.grid: kriging in channel coordinates against analytic beds and the simulator's truth."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from riverdepth.centreline import Centreline
+from riverdepth.centreline.line import Centreline
 from riverdepth.errors import ConfigError
-from riverdepth.grid import (
+from riverdepth.products.grid import (
     COVERAGE_INTERPOLATED, COVERAGE_SURVEYED, GridParams, Variogram, contour_lines, cross_section_lines, decimate,
     fit_variogram, grid_soundings, krige)
 
@@ -157,7 +157,7 @@ def test_simulated_day_against_the_true_bed():
     from pathlib import Path
 
     from riverdepth.pipeline import process
-    from riverdepth.simulate import River, SimConfig, simulate_day
+    from riverdepth.sim import River, SimConfig, simulate_day
 
     cfg = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
                     idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)

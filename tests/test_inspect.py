@@ -1,4 +1,4 @@
-"""Tests for riverdepth.inspect: the inspect report of NMEA logs and RTKLIB .pos files, and its text form."""
+"""Tests for riverdepth.io.inspect: the inspect report of NMEA logs and RTKLIB .pos files, and its text form."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from riverdepth.errors import InputFileError
-from riverdepth.inspect import detect_format, format_report, inspect_log
+from riverdepth.io.inspect import detect_format, format_report, inspect_log
 from riverdepth.io.gpstime import utc_to_gps
 from riverdepth.io.nmea import format_sentence as S
 from riverdepth.io.ppk import write_pos

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from riverdepth.pipeline import process
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
              idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)

@@ -1,11 +1,11 @@
-"""Tests for riverdepth.motion: rotation conventions, two-antenna attitude, lever arms, heave."""
+"""Tests for riverdepth.position.motion: rotation conventions, two-antenna attitude, lever arms, heave."""
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from riverdepth import motion
+from riverdepth.position import motion
 
 
 def test_forward_axis_points_along_heading():

@@ -9,7 +9,7 @@ import matplotlib
 import pytest
 
 from riverdepth.pipeline import process
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
 SHORT = SimConfig(start_km=14.0, turn_km=9.0, end_km=14.0, stop_km=12.0, stop_minutes=2.0, idle_start_s=30.0,

@@ -11,9 +11,9 @@ import pytest
 
 from riverdepth.errors import OutputExistsError
 from riverdepth.pipeline import process
-from riverdepth.qc import REJECTING, Flag
-from riverdepth.simulate import SimConfig, simulate_day
-from riverdepth.truth import cross_section_agreement
+from riverdepth.soundings.qc import REJECTING, Flag
+from riverdepth.sim import SimConfig, simulate_day
+from riverdepth.sim.truth import cross_section_agreement
 
 # ~1.2 h in the rough reach near the mouth (second echoes, waves), with a stop and a base outage
 SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,

@@ -1,4 +1,4 @@
-"""Tests of riverdepth.plots: every figure is drawn from small synthetic inputs; map helpers and the
+"""Tests of riverdepth.products.plots: every figure is drawn from small synthetic inputs; map helpers and the
 velocity/acceleration vectors are checked against analytic answers."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from riverdepth import plots
-from riverdepth.centreline import Centreline
+from riverdepth.products import plots
+from riverdepth.centreline.line import Centreline
 
 T0 = np.datetime64("2026-03-14T00:00:00", "ns")
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -111,7 +111,7 @@ def test_along_river_and_tide_figures(day, tmp_path):
 
 def test_bed_figures(tmp_path):
     """Bed map, bed strip and cross-section figures from a gridded synthetic two-line survey."""
-    from riverdepth.grid import cross_section_lines, grid_soundings
+    from riverdepth.products.grid import cross_section_lines, grid_soundings
 
     theta = np.linspace(0.0, 1.0, 200)
     cl = Centreline(500000 + 3000 * np.sin(theta), 9900000 + 3000 * (1 - np.cos(theta)), "EPSG:32750")

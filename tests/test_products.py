@@ -1,4 +1,4 @@
-"""Tests of riverdepth.products on a short simulated day: the GeoPackage (layers, QGIS styles, metadata),
+"""Tests of riverdepth.products.writer on a short simulated day: the GeoPackage (layers, QGIS styles, metadata),
 the bed-surface GeoTIFF, the nearest-approach table, summary, and redoing the grid and report."""
 
 from __future__ import annotations
@@ -21,10 +21,10 @@ from riverdepth.cli import main
 from riverdepth.errors import OutputExistsError
 from riverdepth.io.gpkg import read_metadata, read_styles
 from riverdepth.pipeline import process
-from riverdepth.qc import REJECTING
-from riverdepth.products import PRODUCTS, check_outputs, regrid, rereport, write_products
-from riverdepth.simulate import River, SimConfig, simulate_day
-from riverdepth.styles import style_names
+from riverdepth.soundings.qc import REJECTING
+from riverdepth.products.writer import PRODUCTS, check_outputs, regrid, rereport, write_products
+from riverdepth.sim import River, SimConfig, simulate_day
+from riverdepth.products.styles import style_names
 
 SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
                   idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)

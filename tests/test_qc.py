@@ -1,10 +1,11 @@
-"""Tests for the filters of riverdepth.qc added for messy days: spikes, GNSS quality, speed, tilt, slope."""
+"""Tests for the filters of riverdepth.soundings.qc added for messy days: spikes, GNSS quality, speed, tilt, slope."""
 
 import numpy as np
 import pytest
 
-from riverdepth import motion, qc
-from riverdepth.qc import Flag
+from riverdepth.position import motion
+from riverdepth.soundings import qc
+from riverdepth.soundings.qc import Flag
 
 T0 = np.datetime64("2026-03-14T00:00", "ns")
 
@@ -116,7 +117,7 @@ def test_speed_limits():
 
 
 def test_beam_tilt_matches_the_rotation():
-    """The tilt of the vessel z axis from the vertical, from the one rotation of riverdepth.motion."""
+    """The tilt of the vessel z axis from the vertical, from the one rotation of riverdepth.position.motion."""
     rng = np.random.default_rng(6)
     roll, pitch, heading = rng.uniform(-15, 15, 50), rng.uniform(-10, 10, 50), rng.uniform(0, 360, 50)
     z_axis = motion.vessel_to_enu([0.0, 0.0, 1.0], heading, pitch, roll)

@@ -1,11 +1,11 @@
-"""Tests for riverdepth.reduce and riverdepth.qc: reduction identities, flags, echoes, passes."""
+"""Tests for riverdepth.soundings.reduce and riverdepth.soundings.qc: reduction identities, flags, echoes, passes."""
 
 import numpy as np
 import pytest
 
-from riverdepth import qc
-from riverdepth.qc import Flag
-from riverdepth.reduce import reduce_soundings, transducer_draft
+from riverdepth.soundings import qc
+from riverdepth.soundings.qc import Flag
+from riverdepth.soundings.reduce import reduce_soundings, transducer_draft
 
 
 def test_reduction_identities():

@@ -1,4 +1,4 @@
-"""Tests of riverdepth.report: one self-contained HTML file from an output folder's summary and figures."""
+"""Tests of riverdepth.products.report: one self-contained HTML file from an output folder's summary and figures."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ from html.parser import HTMLParser
 
 import pytest
 
-from riverdepth.report import render_report, write_report
+from riverdepth.products.report import render_report, write_report
 
 SUMMARY = {
     "survey": "Test <river> & co", "crs": "EPSG:32750", "riverdepth_version": "0.1.0",
@@ -19,7 +19,7 @@ SUMMARY = {
     "cd_height_pass_agreement": {"passes": ["1 downstream", "2 upstream"],
                                  "per_5km": [{"from_km": 0.0, "to_km": 5.0, "mean_m": -0.02, "std_m": 0.01,
                                               "max_abs_m": 0.04, "bins": 9}]},
-    "iho_s44": {"tvu": {"source": "riverdepth.uncertainty.estimate_tvu", "sounder": "0.03 m", "k": 1.96},
+    "iho_s44": {"tvu": {"source": "riverdepth.soundings.tvu.estimate_tvu", "sounder": "0.03 m", "k": 1.96},
                 "accepted_soundings": {"n": 950, "exclusive": 0.1, "special": 0.9, "1a": 1.0, "2": 1.0}},
     "figures": {"track_chart": "figures/track_chart.png"},
 }
@@ -51,7 +51,7 @@ def parse(text):
 
 
 def tiny_png(path):
-    from riverdepth.plots import _pyplot
+    from riverdepth.products.plots import _pyplot
 
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(2, 1))

@@ -1,4 +1,4 @@
-"""Tests for riverdepth.separation and the GNSS reduction mode: a CD model from one day reduces another."""
+"""Tests for riverdepth.tide.separation and the GNSS reduction mode: a CD model from one day reduces another."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import pytest
 
 from riverdepth.errors import ConfigError, InputFormatError
 from riverdepth.pipeline import process
-from riverdepth.separation import build_separation, read_separation
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.tide.separation import build_separation, read_separation
+from riverdepth.sim import SimConfig, simulate_day
 
 SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
              idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)

@@ -14,7 +14,7 @@ import pytest
 from riverdepth.errors import ConfigError
 from riverdepth.io.nmea import read_nmea
 from riverdepth.sim.config import MESSY
-from riverdepth.simulate import SimConfig, simulate_day, vessel_to_enu
+from riverdepth.sim import SimConfig, simulate_day, vessel_to_enu
 
 # the short day of tests/test_pipeline.py: ~1.3 h near the mouth, a stop, a base outage
 SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,

@@ -1,4 +1,4 @@
-"""Tests of riverdepth.simulate: the truth is self-consistent and the raw files are real formats."""
+"""Tests of riverdepth.sim: the truth is self-consistent and the raw files are real formats."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pytest
 from riverdepth.errors import ConfigError
 from riverdepth.io.nmea import checksum
 from riverdepth.io.tides import read_tide_tables
-from riverdepth.simulate import River, SimConfig, simulate_day, vessel_to_enu
+from riverdepth.sim import River, SimConfig, simulate_day, vessel_to_enu
 
 # a ~1 h day in the rough reach near the mouth: downstream km 7 → 1 with a 5 min stop, back up to km 7
 SHORT = SimConfig(start_km=7.0, turn_km=1.0, end_km=7.0, stop_km=3.0, stop_minutes=5.0,

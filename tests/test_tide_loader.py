@@ -11,7 +11,7 @@ import pytest
 from riverdepth.errors import InputFormatError, RiverdepthWarning, TideError
 from riverdepth.io.tides import read_gauge_index, read_series_file, read_tide_tables, write_series_csv
 from riverdepth.tide import (ConstantSource, HarmonicSource, RiverTide, SecondarySource, SeriesSource, ShapeSource,
-                             TableSource, find_extremes, load_tide_source, read_gauge_sources)
+    TableSource, find_extremes, load_tide_source, read_gauge_sources)
 from riverdepth.tide.sources import to_ns, to_seconds
 
 ROOT = Path(__file__).resolve().parents[1]

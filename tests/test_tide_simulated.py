@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from riverdepth.io.tides import read_series_file, read_tide_tables
-from riverdepth.simulate import SimConfig, simulate_day
+from riverdepth.sim import SimConfig, simulate_day
 from riverdepth.tide import RiverTide, SeriesSource, ShapeSource, TableSource, learn_shape
 
 
@@ -54,7 +54,7 @@ def test_tables_series_and_shapes_at_the_boat(day):
 
 def test_sine_tables_through_the_loader_equal_the_tables_only_engine(day):
     """The simulated tide tables through load_tide_source (placed on the centreline) give the pipeline's levels."""
-    from riverdepth.centreline import Centreline
+    from riverdepth.centreline.line import Centreline
     from riverdepth.tide import load_tide_source
 
     res, s, t, truth, chain = day

@@ -7,7 +7,7 @@ import pytest
 
 from riverdepth.errors import RiverdepthWarning, TideError
 from riverdepth.tide import (ConstantSource, RiverTide, SecondarySource, SeriesSource, TableSource, find_extremes,
-                             halfwave_level)
+    halfwave_level)
 from riverdepth.tide.sources import to_ns, to_seconds
 
 T0 = np.datetime64("2024-03-01T00:00:00", "ns")

@@ -1,9 +1,9 @@
-"""Tests for riverdepth.timebase: latency, interpolation with gap limits, angles on the circle."""
+"""Tests for riverdepth.position.timebase: latency, interpolation with gap limits, angles on the circle."""
 
 import numpy as np
 import pytest
 
-from riverdepth import timebase
+from riverdepth.position import timebase
 
 T0 = np.datetime64("2026-03-13T23:59:58", "ns")
 

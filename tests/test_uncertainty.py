@@ -1,11 +1,11 @@
-"""Tests of riverdepth.uncertainty: IHO S-44 limits, estimated TVU, best order and shares."""
+"""Tests of riverdepth.soundings.tvu: IHO S-44 limits, estimated TVU, best order and shares."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from riverdepth.uncertainty import (
+from riverdepth.soundings.tvu import (
     IHO_ORDERS, K95, allowed_tvu, best_order, estimate_tvu, order_shares, sounder_sigma,
     tide_sigma_from_pass_agreement)
 

@@ -385,7 +385,7 @@ def locate_points(line, table: PointTable, *, xy_crs=None, track: bool = False, 
 # --- writing a centreline ----------------------------------------------------------------------------------------
 
 def write_centreline(path, line, *, stations: float | None = 1000.0, attributes: dict | None = None) -> Path:
-    """Write ``line`` (a :class:`~riverdepth.centreline.Centreline`) to ``path``, atomically.
+    """Write ``line`` (a :class:`~riverdepth.centreline.line.Centreline`) to ``path``, atomically.
 
     ``.gpkg``: layer ``centreline`` (with ``length_m``, ``distance``, ``chainage`` (what it means) and
     ``attributes`` as fields) and, with ``stations`` (metres), layer ``stations`` (km posts);

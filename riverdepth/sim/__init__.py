@@ -1,4 +1,4 @@
-"""Simulation of survey days with known truth (see :mod:`riverdepth.simulate` for the public API)."""
+"""Simulation of survey days with known truth (see :mod:`riverdepth.sim` for the public API)."""
 
 from .boat import Track, vessel_to_enu
 from .config import SimConfig

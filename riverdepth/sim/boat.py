@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
-from .. import motion
+from ..position import motion
 from ..errors import ConfigError
 from .config import SimConfig
 from .river import River, smoothstep
@@ -28,7 +28,7 @@ def vessel_to_enu(offset, heading, pitch, roll):
     """Rotate a vessel-frame offset (x fwd, y stbd, z down; m) into local east, north, up (m).
 
     Angles in radians, arrays broadcast; returns ``(east, north, up)``. The rotation itself is
-    :func:`riverdepth.motion.vessel_to_enu` — one implementation for the simulator and the processing.
+    :func:`riverdepth.position.motion.vessel_to_enu` — one implementation for the simulator and the processing.
     """
     h, p, r = np.broadcast_arrays(np.degrees(heading), np.degrees(pitch), np.degrees(roll))
     enu = motion.vessel_to_enu(offset, h.ravel(), p.ravel(), r.ravel()).reshape(h.shape + (3,))

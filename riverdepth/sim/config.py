@@ -25,7 +25,7 @@ TIDE_SPEEDS_DEG_PER_H = {
 
 @dataclass(frozen=True)
 class SimConfig:
-    """Every knob of :func:`riverdepth.simulate.simulate_day`; ``seed`` makes the output deterministic."""
+    """Every knob of :func:`riverdepth.sim.simulate_day`; ``seed`` makes the output deterministic."""
 
     seed: int = 2026
     start_utc: str = "2026-03-13T22:30:00"  # 06:30 local (UTC+8): the day crosses UTC midnight on purpose

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from ..errors import InputFormatError, TideError
 from ..io.tides import (GaugeSpec, file_content, read_extremes_file, read_gauge_index, read_series_file,
-                        warn_datum_mismatch)
+    warn_datum_mismatch)
 from .harmonic import HarmonicSource
 from .river import RiverTide
 from .secondary import SecondarySource
@@ -185,7 +185,7 @@ def _place(sources: list[GaugeSource], centreline, where: str) -> None:
 def load_tide_source(path, *, centreline=None, beyond: str = "hold", **river_kw) -> RiverTide | GaugeSource:
     """A tide-table directory → :class:`RiverTide`; a single gauge file → its :class:`GaugeSource`.
 
-    ``centreline``: a :class:`riverdepth.centreline.Centreline` to place gauges without ``chainage_m``
+    ``centreline``: a :class:`riverdepth.centreline.line.Centreline` to place gauges without ``chainage_m``
     (default: the directory's ``centreline.csv``, read in its own UTM zone). Other keywords go to RiverTide.
     """
     path = Path(path)
@@ -195,7 +195,7 @@ def load_tide_source(path, *, centreline=None, beyond: str = "hold", **river_kw)
     sources = build_sources(read_gauge_index(path))
     cl_file = directory / CENTRELINE_FILE
     if centreline is None and cl_file.exists():
-        from ..centreline import Centreline
+        from ..centreline.line import Centreline
 
         centreline = Centreline.read(cl_file, "auto")
     if len(sources) > 1 and any(not math.isfinite(s.chainage_m) for s in sources):

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import TideError
 from ..io.tides import TideSeries
-from ..timebase import interp_at
+from ..position.timebase import interp_at
 from .sources import DEFAULT_SIGMA_M, Events, GaugeSource, find_extremes, to_ns, to_seconds
 
 __all__ = ["SeriesSource"]

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import CentrelineError
+from ..errors import CentrelineError
 
 __all__ = ["continuous_segments", "track_budget"]
 

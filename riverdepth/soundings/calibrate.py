@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import motion, timebase
-from .errors import ConfigError
+from ..position import motion, timebase
+from ..errors import ConfigError
 
 __all__ = [
     "sound_speed", "correct_sound_speed", "bar_check", "BarCheck", "estimate_latency", "LatencyEstimate",
@@ -203,7 +203,7 @@ def estimate_latency(time, depth, height, *, usable=None, chainage=None, offset=
     white noise is quieter at half-sample shifts than at whole ones, which would ripple the scan). The
     minimum of the scan is refined by a parabola through its neighbours; its uncertainty is the standard
     deviation of the refined minimum over ``n_boot`` resamplings of the blocks with replacement. Exclude
-    spikes, echoes and soundings on doubtful GNSS heights (:data:`riverdepth.qc.HEIGHT_REJECTING`) with
+    spikes, echoes and soundings on doubtful GNSS heights (:data:`riverdepth.soundings.qc.HEIGHT_REJECTING`) with
     ``usable``, and estimate each stretch between logger clock jumps on its own. Waves make the heave
     criterion periodic in the offset: keep the scan within ± half the wave period of the answer.
     """

@@ -2,7 +2,7 @@
 
 Maps are drawn at true scale (equal axes in the projected CRS) with a scale bar and a grid-north arrow;
 times are UTC; depths below chart datum point down. Depth colours are the classes of
-:mod:`riverdepth.styles`, the same as the QGIS styles. Every function writes one PNG atomically and
+:mod:`riverdepth.products.styles`, the same as the QGIS styles. Every function writes one PNG atomically and
 returns nothing; inputs are plain arrays and DataFrames so a notebook can call them too.
 """
 
@@ -30,7 +30,7 @@ def _pyplot():
 
 
 def _save(fig, path) -> None:
-    from .io.atomic import atomic_path
+    from ..io.atomic import atomic_path
 
     plt = _pyplot()
     with atomic_path(path, suffix=".png") as tmp:
@@ -361,7 +361,7 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
 def velocity_vectors(time, x, y, *, window_s: float = 4.0, accel_window_s: float = 20.0):
     """Velocity (m/s) and acceleration (m/s²) east/north components from positions at ``time``.
 
-    Centred differences over about ``window_s`` (like :func:`riverdepth.motion.speed_over_ground`, whose
+    Centred differences over about ``window_s`` (like :func:`riverdepth.position.motion.speed_over_ground`, whose
     magnitude the velocity reproduces); acceleration is the centred difference of the velocity over
     ``accel_window_s`` (longer: differentiating twice amplifies the position noise).
     """

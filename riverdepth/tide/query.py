@@ -145,7 +145,7 @@ def _day_of(source, date) -> np.datetime64:
 def plot_day(source, path, *, date=None, places: list[Place] | None = None, step_min: float = 5.0) -> Path:
     """Draw the level at each gauge (and at each place) over one UTC day; write ``path`` (PNG/PDF/SVG)."""
     from ..io.atomic import atomic_path
-    from ..plots import _pyplot
+    from ..products.plots import _pyplot
 
     plt = _pyplot()
     day = _day_of(source, date)

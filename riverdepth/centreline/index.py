@@ -21,7 +21,7 @@ keeps the first minimum, so exact ties go to the lowest segment index. Points ou
 (far from the line) fall back to ``shapely.STRtree.query_nearest``. Large calls run in 2 threads.
 
 Coordinates are local metres (relative to the line's first vertex), as used by
-:class:`riverdepth.centreline.Centreline`.
+:class:`riverdepth.centreline.line.Centreline`.
 """
 
 from __future__ import annotations

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputFileError
-from .io.nmea import TIMED_TYPES, NmeaLog, read_nmea
-from .io.ppk import POS_QUALITY, PosSolution, read_pos
+from ..errors import InputFileError
+from .nmea import TIMED_TYPES, NmeaLog, read_nmea
+from .ppk import POS_QUALITY, PosSolution, read_pos
 
 __all__ = ["inspect_log", "format_report", "detect_format"]
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from .errors import CentrelineError
+from ..errors import CentrelineError
 
 __all__ = ["polygon_centreline", "banks_centreline"]
 
@@ -58,7 +58,7 @@ def polygon_centreline(polygon, *, spacing: float | None = None, smooth_m: float
     from scipy.sparse.csgraph import connected_components, dijkstra
     from scipy.spatial import Voronoi
 
-    from .centreline_fit import smooth_resample
+    from .fit import smooth_resample
 
     poly = _as_polygon(polygon)
     width = 2.0 * poly.area / poly.length

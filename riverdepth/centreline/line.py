@@ -13,10 +13,10 @@ the combined factor ``k · R / (R + h)`` (``k`` the projection's point scale fac
 segment by Simpson's rule; ``R`` the Gaussian mean radius of the ellipsoid; ``h`` the ellipsoidal height).
 Offsets are scaled by the same local factor. :meth:`Centreline.describe` states which distance is used.
 
-The nearest segment comes from :class:`riverdepth.centreline_index.SegmentIndex` (a grid pyramid over the
+The nearest segment comes from :class:`riverdepth.centreline.index.SegmentIndex` (a grid pyramid over the
 segments, vectorised, millions of points per second). Given a track (``time`` or ``track``), points that
 would jump to another limb of a tight meander are kept on the limb the track is on
-(:mod:`riverdepth.centreline_track`). All methods take scalars or arrays and return arrays, shapely-2 style.
+(:mod:`riverdepth.centreline.track`). All methods take scalars or arrays and return arrays, shapely-2 style.
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ import numpy as np
 import shapely
 from pyproj import CRS, Transformer
 
-from .errors import CentrelineError
-from .geodesy import Projector, resolve_crs
+from ..errors import CentrelineError
+from ..geodesy import Projector, resolve_crs
 
 __all__ = ["Centreline", "DISTANCES", "parse_lat_lon"]
 
@@ -142,7 +142,7 @@ class Centreline:
         Other keywords (``distance``, ``height_m``) go to the constructor.
         See :func:`riverdepth.io.vectors.read_line` for the errors raised.
         """
-        from .io.vectors import read_line
+        from ..io.vectors import read_line
 
         src = read_line(path, layer=layer)
         name = Path(path).stem if src.layer is None else src.layer
@@ -175,10 +175,10 @@ class Centreline:
         line is sampled every ``vertex_spacing`` m before that. ``track`` (optional, like ``x``) tells
         the separate tracks (files, days, vessels) concatenated in ``x``/``y`` apart: a new track starts
         where its value changes. The line runs the way the first long pass went. The algorithm is
-        described in :mod:`riverdepth.centreline_fit`; the line carries ``fit_report`` (per pass, how far
+        described in :mod:`riverdepth.centreline.fit`; the line carries ``fit_report`` (per pass, how far
         its points are from the line). Other keywords (``distance``, ``height_m``) go to the constructor.
         """
-        from .centreline_fit import fit_tracks
+        from .fit import fit_tracks
 
         return fit_tracks(cls, x, y, crs, spacing=float(spacing), smooth_m=float(smooth_m),
                           tolerance=float(tolerance), track=track, vertex_spacing=float(vertex_spacing),
@@ -190,9 +190,9 @@ class Centreline:
         """Centreline of a river polygon (shapely Polygon/MultiPolygon in ``crs``): its medial line, spurs removed.
 
         ``mouth``: ``(x, y)`` in ``crs``; chainage 0 is at the end nearer it (default: the line's own
-        direction, arbitrary). See :func:`riverdepth.centreline_skeleton.polygon_centreline`.
+        direction, arbitrary). See :func:`riverdepth.centreline.skeleton.polygon_centreline`.
         """
-        from .centreline_skeleton import polygon_centreline
+        from .skeleton import polygon_centreline
 
         x, y = polygon_centreline(polygon, spacing=spacing, smooth_m=smooth_m)
         line = cls(x, y, crs, name=name, **kwargs)
@@ -204,9 +204,9 @@ class Centreline:
         """Centreline between two bank lines (``(x, y)`` arrays or shapely LineStrings in ``crs``).
 
         The banks may be drawn in either direction; chainage 0 is at the end where the first bank starts.
-        See :func:`riverdepth.centreline_skeleton.banks_centreline`.
+        See :func:`riverdepth.centreline.skeleton.banks_centreline`.
         """
-        from .centreline_skeleton import banks_centreline
+        from .skeleton import banks_centreline
 
         x, y = banks_centreline(left, right, spacing=spacing, smooth_m=smooth_m)
         return cls(x, y, crs, name=name, **kwargs)
@@ -224,7 +224,7 @@ class Centreline:
         """The same line run the other way (chainage measured from the other end; offsets change sign)."""
         line = self._like(self._x[::-1], self._y[::-1])
         if hasattr(self, "fit_report"):
-            from .centreline_fit import reverse_report
+            from .fit import reverse_report
 
             line.fit_report = reverse_report(self.fit_report, self.length)
         return line
@@ -301,9 +301,9 @@ class Centreline:
 
     @property
     def index(self):
-        """The :class:`~riverdepth.centreline_index.SegmentIndex` of the segments (built on first use)."""
+        """The :class:`~riverdepth.centreline.index.SegmentIndex` of the segments (built on first use)."""
         if self._index is None:
-            from .centreline_index import SegmentIndex
+            from .index import SegmentIndex
 
             self._index = SegmentIndex(self._x0, self._y0, self._dx, self._dy)
         return self._index
@@ -329,7 +329,7 @@ class Centreline:
         points by at most ``max_speed`` (m/s) × the time between them + ``tolerance`` (m); without
         ``time``, by at most twice the distance travelled + ``tolerance``. A run of points that jumps by more
         (to the other limb of a tight meander) is located again on the segments the track can have reached,
-        continuing from the longest consistent run; see :func:`riverdepth.centreline_track.continuous_segments`.
+        continuing from the longest consistent run; see :func:`riverdepth.centreline.track.continuous_segments`.
 
         >>> line = Centreline([0, 100], [0, 0], "EPSG:32750")
         >>> line.locate([50, -10, np.nan], [5, 0, 0])
@@ -349,7 +349,7 @@ class Centreline:
             qx, qy = (px, py) if every else (px[ok], py[ok])
             seg = self.index.nearest(qx, qy)
             if time is not None or (track is not None and track is not False):
-                from .centreline_track import continuous_segments
+                from .track import continuous_segments
 
                 seg = continuous_segments(self, qx, qy, seg, ok, shape, time=time, track=track,
                                           max_speed=float(max_speed), tolerance=float(tolerance))

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .errors import InputFileError, InputFormatError
+from ..errors import InputFileError, InputFormatError
 
 __all__ = ["read_landmarks", "gauge_targets", "nearest_approach", "pass_times", "APPROACH_COLUMNS"]
 

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import qc
-from .errors import InputFormatError
-from .qc import Flag
+from ..soundings import qc
+from ..errors import InputFormatError
+from ..soundings.qc import Flag
 
 __all__ = ["compare_with_truth", "cross_section_agreement", "read_truth"]
 
@@ -74,7 +74,7 @@ FILTER_FLAGS = (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO | Flag.SPIK
 def score_qc(status, flags, meta: dict) -> dict:
     """Filters against truth: a bad ping is caught when the flag meant for its kind is set; a good ping is
     falsely flagged when any filter flag is set."""
-    from .sim.messy import STATUS_FLAGS
+    from .messy import STATUS_FLAGS
 
     meant = {**STATUS_FLAGS, **{k: v["caught_by"] for k, v in meta.get("messy", {}).get("statuses", {}).items()}}
     good = status == "good"

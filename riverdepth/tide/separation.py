@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .errors import InputFileError, InputFormatError
-from .io.atomic import atomic_write_text
-from .profile import bin_by_chainage
+from ..errors import InputFileError, InputFormatError
+from ..io.atomic import atomic_write_text
+from ..soundings.profile import bin_by_chainage
 
 __all__ = ["SeparationModel", "build_separation", "read_separation"]
 

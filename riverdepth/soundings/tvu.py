@@ -133,8 +133,8 @@ def gnss_sigma_at(cfg, times) -> np.ndarray | None:
     heights does not shrink them by √2). NaN where no solution lies within ``gnss.max_gap_s``; None when the
     survey has no ``.pos`` file (NMEA GGA carries no height uncertainty).
     """
-    from . import timebase
-    from .io.ppk import read_pos
+    from ..position import timebase
+    from ..io.ppk import read_pos
 
     g = cfg["gnss"]
     series = []

@@ -239,7 +239,7 @@ def flags_at(t_src, flags, t_query) -> np.ndarray:
 def beam_tilt_deg(roll_deg, pitch_deg) -> np.ndarray:
     """Angle (degrees) between the transducer axis (vessel z) and the vertical: cos τ = cos φ · cos θ.
 
-    Exact for the rotation R = Rz(ψ)·Ry(θ)·Rx(φ) of :mod:`riverdepth.motion`: the vessel z axis points down
+    Exact for the rotation R = Rz(ψ)·Ry(θ)·Rx(φ) of :mod:`riverdepth.position.motion`: the vessel z axis points down
     with component cos θ·cos φ.
     """
     r, p = np.radians(np.asarray(roll_deg, float)), np.radians(np.asarray(pitch_deg, float))

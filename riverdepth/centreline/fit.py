@@ -39,7 +39,7 @@ import logging
 import numpy as np
 import shapely
 
-from .errors import CentrelineError
+from ..errors import CentrelineError
 
 __all__ = ["fit_tracks", "split_passes", "smooth_resample", "reverse_report"]
 

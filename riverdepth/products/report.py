@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from .io.atomic import atomic_write_text
-from .qc import REJECTING, Flag
+from ..io.atomic import atomic_write_text
+from ..soundings.qc import REJECTING, Flag
 
 __all__ = ["write_report", "render_report"]
 
@@ -265,7 +265,7 @@ def render_report(outdir, summary: dict) -> str:
     comp = "".join(f"<li>{labels[k]}: {_e(tvu[k])}</li>" for k in labels if k in tvu)
     check = ""
     if ag.get("per_5km"):
-        from .uncertainty import tide_sigma_from_pass_agreement
+        from ..soundings.tvu import tide_sigma_from_pass_agreement
 
         implied = tide_sigma_from_pass_agreement(ag["per_5km"])
         check = (f"<p>Check: the CD-height disagreement between the passes implies a tide uncertainty of about "

@@ -33,9 +33,9 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pandas as pd
 
-from . import qc
-from .errors import ConfigError
-from .qc import HEIGHT_REJECTING, REJECTING
+from ..soundings import qc
+from ..errors import ConfigError
+from ..soundings.qc import HEIGHT_REJECTING, REJECTING
 
 
 __all__ = ["GridParams", "BedGrid", "Variogram", "accepted_soundings", "decimate", "fit_variogram", "krige", "grid_soundings",
@@ -451,7 +451,7 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
     if redo.size and bed_ok.sum() >= 3:  # a neighbour without a bed elevation (no GNSS height): krige it apart
         est[redo, 1] = krige(P[bed_ok], vals[bed_ok, 1], groups[bed_ok], Q[redo], vario, **kw)[0]
     sys2 = np.einsum("ck,ck->c", w, np.nan_to_num(pts.sys_sigma.to_numpy()[idx]) ** 2)
-    from .uncertainty import K95
+    from ..soundings.tvu import K95
 
     unc = K95 * np.sqrt(var + np.maximum(sys2, 0.0))
     dist, _ = cKDTree(np.column_stack([pts.x, pts.y])).query(np.column_stack([cx[sel], cy[sel]]))

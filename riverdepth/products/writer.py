@@ -35,11 +35,11 @@ import numpy as np
 import pandas as pd
 import shapely
 
-from . import __version__
-from .errors import InputFileError, OutputExistsError
-from .io.atomic import atomic_write_text
-from .io.gpkg import replace_layers, write_gpkg
-from .qc import REJECTING, Flag
+from .. import __version__
+from ..errors import InputFileError, OutputExistsError
+from ..io.atomic import atomic_write_text
+from ..io.gpkg import replace_layers, write_gpkg
+from ..soundings.qc import REJECTING, Flag
 
 __all__ = ["PRODUCTS", "FIGURES", "check_outputs", "write_products", "sounding_columns", "regrid", "rereport",
            "grid_params", "LAYER_DESCRIPTIONS"]
@@ -107,7 +107,7 @@ def _settings(cfg) -> dict:
 
 
 def grid_params(settings: dict):
-    """:class:`riverdepth.grid.GridParams` from [products] settings (missing keys keep their defaults)."""
+    """:class:`riverdepth.products.grid.GridParams` from [products] settings (missing keys keep their defaults)."""
     from .grid import GridParams
 
     p = GridParams()
@@ -122,7 +122,7 @@ def grid_params(settings: dict):
 
 
 def _tide_sigma_fallback(summary: dict) -> tuple[float | None, str]:
-    from .uncertainty import tide_sigma_from_pass_agreement
+    from ..soundings.tvu import tide_sigma_from_pass_agreement
 
     ag = (summary or {}).get("cd_height_pass_agreement") or {}
     sigma = tide_sigma_from_pass_agreement(ag.get("per_5km"))
@@ -134,17 +134,17 @@ def _tide_sigma_fallback(summary: dict) -> tuple[float | None, str]:
 def sounding_tvu(result) -> tuple[np.ndarray, dict]:
     """Estimated TVU (95 %) of every sounding and a description of its components.
 
-    Uses the soundings' ``tvu_m`` when the pipeline provides it; otherwise :func:`riverdepth.uncertainty.estimate_tvu`
+    Uses the soundings' ``tvu_m`` when the pipeline provides it; otherwise :func:`riverdepth.soundings.tvu.estimate_tvu`
     from the sounder (0.03 m + 0.1 % of depth), the GNSS ``sdu`` of the .pos files and the tide uncertainty
     (``tide_uncertainty_m``, else the pass-agreement estimate).
     """
-    from .uncertainty import estimate_tvu, gnss_sigma_at
+    from ..soundings.tvu import estimate_tvu, gnss_sigma_at
 
     s = result.soundings
     depth = s["depth_cd_m"].to_numpy(float)
     if "tvu_m" in s and np.isfinite(s["tvu_m"].to_numpy(float)).any():
         return s["tvu_m"].to_numpy(float), result.summary.get("tvu_components", {"source": "tvu_m of the pipeline"})
-    info = {"source": "riverdepth.uncertainty.estimate_tvu", "sounder": "0.03 m ⊕ 0.1 % of depth (1σ)",
+    info = {"source": "riverdepth.soundings.tvu.estimate_tvu", "sounder": "0.03 m ⊕ 0.1 % of depth (1σ)",
             "k": 1.96}
     gnss = None
     try:
@@ -174,7 +174,7 @@ def sounding_tvu(result) -> tuple[np.ndarray, dict]:
 
 
 def _soundings_frame(result, tvu) -> pd.DataFrame:
-    from .uncertainty import best_order
+    from ..soundings.tvu import best_order
 
     s = result.soundings
     flags = s["qc_flags"].to_numpy().astype(np.int64)
@@ -196,7 +196,7 @@ def _soundings_frame(result, tvu) -> pd.DataFrame:
 def _targets(result, settings) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """Gauges and landmarks as targets (name, kind, x, y) in the survey CRS, and the landmarks alone."""
     from .approach import gauge_targets, read_landmarks
-    from .geodesy import Projector
+    from ..geodesy import Projector
 
     proj = Projector(result.crs)
     parts = [gauge_targets(result.gauges)]
@@ -400,7 +400,7 @@ def _river_polygon(path, crs):
 
 def _write_grid(grid, outdir: Path) -> Path:
     from .grid import BANDS
-    from .io.raster import write_geotiff
+    from ..io.raster import write_geotiff
     from .styles import load_style
 
     path = outdir / PRODUCTS["grid"]
@@ -417,7 +417,7 @@ def _write_grid(grid, outdir: Path) -> Path:
 
 def _map_context(centreline, crs) -> tuple[float, str]:
     """Grid convergence (degrees, true north relative to grid north) mid-river and a short CRS name."""
-    from .geodesy import Projector
+    from ..geodesy import Projector
 
     proj = Projector(crs)
     lon, lat = proj.inverse(np.nanmedian(centreline.x), np.nanmedian(centreline.y))
@@ -527,7 +527,7 @@ def write_products(result, outdir, *, products=None) -> dict[str, Path]:
     t0 = time.perf_counter()
     tvu, tvu_info = sounding_tvu(result)
     soundings = _soundings_frame(result, tvu)
-    from .uncertainty import order_shares
+    from ..soundings.tvu import order_shares
 
     acc = soundings["accepted"].to_numpy().astype(bool)
     summary["iho_s44"] = {"tvu": tvu_info, "accepted_soundings": order_shares(tvu[acc], soundings["depth_cd_m"][acc])}
@@ -618,7 +618,7 @@ def _read_back(outdir: Path):
     """Soundings, centreline and summary of an output folder (for riverdepth grid / report)."""
     import pyogrio
 
-    from .centreline import Centreline
+    from ..centreline.line import Centreline
 
     gpkg, summ = outdir / PRODUCTS["gpkg"], outdir / PRODUCTS["summary"]
     for p in (gpkg, summ):
@@ -641,7 +641,7 @@ def regrid(outdir, *, overrides: dict | None = None) -> dict:
     ``overrides``: [products] settings to change (e.g. ``{"cell_m": 5}``). Returns the new grid summary.
     Run :func:`rereport` afterwards to refresh report.html.
     """
-    from .errors import InputFormatError
+    from ..errors import InputFormatError
 
     outdir = Path(outdir)
     soundings, centreline, crs, summary = _read_back(outdir)
