@@ -3,7 +3,7 @@
 Simulates the demo survey day and an earlier day (``--days-before``, default 4: its series do not overlap
 the survey day) and scores RiverTide along the river with the gauges as
 
-* tables   — the day's high/low-water tables, sine half-wave (the DESIGN.md method);
+* tables   — the day's high/low-water tables, sine half-wave (riverdepth's tables method);
 * shape    — the same tables, shape-aware, each gauge's shape learned from its own series of the earlier day;
 * series   — the gauges' true 10-minute series of the day (what a gauge that records would give);
 * shape, a month — shapes learnt from the 30 days of gauge records before the survey day's tables

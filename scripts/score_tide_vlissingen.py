@@ -4,7 +4,7 @@ Reads the Rijkswaterstaat DIA files of ../shared/data/tide (hatyan test data, GP
 data; times MET = UTC+1, converted to UTC by the reader) and prints, side by side, the RMS and maximum
 error against the series of
 
-  (a) the sine half-wave between the official high and low waters (DESIGN.md method);
+  (a) the sine half-wave between the official high and low waters (riverdepth's tables method);
   (b) the shape-aware interpolation, shapes learnt from January only (series + January's extremes),
       applied between the extremes of February–December;
   (c) UTide harmonic constants from January only, predicting February–December (and, for contrast,

@@ -1,6 +1,6 @@
 """River centreline: chainage (distance along the river from the mouth) and offset of points.
 
-DESIGN.md "Chainage": the river is a polyline P0..Pm from the mouth upstream. A point is projected onto its
+Chainage: the river is a polyline P0..Pm from the mouth upstream. A point is projected onto its
 nearest segment i; chainage ``L = l + (length of the segments before i)``, with ``l`` the distance from the
 start of segment i to the foot of the perpendicular, clamped to the segment. The offset ``n`` is the signed
 distance from the point to that foot, **positive to the left bank when facing upstream** (left of the

@@ -39,8 +39,8 @@ def attitude_from_antennas(port_enu, starboard_enu, port_offset, starboard_offse
 
     b = S − P; heading ψ = azimuth(b) − azimuth of the baseline in the vessel frame (90° for a purely
     athwartships pair). Roll φ = atan2(−b_up, |b_horizontal|): starboard antenna lower → b_up < 0 → φ > 0,
-    the starboard-down-positive convention. (DESIGN.md writes atan2(b_up, …); its own sign convention needs
-    the minus.) Exact for zero pitch; the configured pitch is small on a survey launch.
+    the starboard-down-positive convention. Exact for zero pitch; the configured pitch is small on a survey
+    launch.
     """
     b = np.asarray(starboard_enu, float) - np.asarray(port_enu, float)
     bv = np.asarray(starboard_offset, float) - np.asarray(port_offset, float)

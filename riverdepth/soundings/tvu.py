@@ -1,7 +1,7 @@
 """Vertical uncertainty of soundings and the IHO S-44 order they meet.
 
 IHO S-44 (6th edition, 2020) allows a total vertical uncertainty at the **95 % confidence level** of
-``TVU = sqrt(a² + (b·d)²)`` for a depth ``d`` (DESIGN.md, "Vertical uncertainty"):
+``TVU = sqrt(a² + (b·d)²)`` for a depth ``d`` (IHO S-44 6th ed., table 1):
 
 ============  ======  =======
 order         a (m)   b

@@ -1,5 +1,5 @@
-"""Sine half-wave between one gauge's successive high and low waters (DESIGN.md, "Tide between one
-gauge's extremes").
+"""Sine half-wave between one gauge's successive high and low waters (docs/architecture.md,
+"Tide at one gauge").
 
 Between extremes (t_i, h_i) and (t_i+1, h_i+1)::
 
@@ -26,7 +26,7 @@ _NS_PER_S = 1e9
 
 
 def _sine_halfwave(t, t_i, h_i, t_j, h_j):
-    """The DESIGN.md half-wave at times ``t`` between (t_i, h_i) and (t_j, h_j); float seconds, metres.
+    """The sine half-wave at times ``t`` between (t_i, h_i) and (t_j, h_j); float seconds, metres.
 
     All arguments broadcast against each other. This is the only implementation of the formula.
     """

@@ -1,5 +1,5 @@
-"""Tide along the river: gauges' tidal events paired and interpolated by chainage (DESIGN.md, "Tide
-between gauges"), for gauges of any source kind (:mod:`riverdepth.tide.sources`).
+"""Tide along the river: gauges' tidal events paired and interpolated by chainage (docs/architecture.md,
+"Tide between gauges"), for gauges of any source kind (:mod:`riverdepth.tide.sources`).
 
 For a point at chainage s between gauges A and B (s_A < s_B), w = (s − s_A)/(s_B − s_A). Each tidal event
 at A is paired with the same event at B (:mod:`.pairing`); the paired events' times are interpolated
@@ -10,7 +10,7 @@ t_A = T_k^A + τ·(T_k+1^A − T_k^A) (likewise t_B), and the level is
     H(s, t) = (1 − w)·H_A(t_A) + w·H_B(t_B)
 
 with H_A, H_B each gauge's own curve. For two tide-table gauges (sine half-waves) this is exactly the
-DESIGN.md method — the sine half-wave applied between the extremes whose times *and* heights are
+sine half-wave method — the sine half-wave applied between the extremes whose times *and* heights are
 interpolated linearly in w — and it carries any other source's shape (series, shape-aware, harmonic,
 secondary, a double low water at one gauge only) along the river the same way. Next to a gauge without
 tidal events (a constant level: a lake, a weir), the levels are interpolated at the same time t.

@@ -8,7 +8,7 @@ kinds live in their own modules:
 ====================  ============================================  ===========================================
 ``method``            class                                         level between the extremes
 ====================  ============================================  ===========================================
-``tables``            :class:`TableSource` (here)                   sine half-wave (DESIGN.md)
+``tables``            :class:`TableSource` (here)                   sine half-wave
 ``shape``             :class:`riverdepth.tide.shape.ShapeSource`    rise/fall shapes learned from a series
 ``series``            :class:`riverdepth.tide.series.SeriesSource`  the series, interpolated, gaps limited
 ``harmonic``          :class:`riverdepth.tide.harmonic.HarmonicSource`  UTide prediction
@@ -301,7 +301,7 @@ def interval_index(t: np.ndarray, tx: np.ndarray) -> tuple[np.ndarray, np.ndarra
 
 
 class TableSource(GaugeSource):
-    """High/low-water tables with the sine half-wave between successive extremes (DESIGN.md).
+    """High/low-water tables with the sine half-wave between successive extremes (:mod:`riverdepth.tide.halfwave`).
 
     Build from a :class:`riverdepth.io.tides.Gauge` with :meth:`from_gauge`. Default error
     (``sigma_m``): 0.05 × the median range of the table — between the sine's measured errors on the
