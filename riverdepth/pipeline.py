@@ -28,6 +28,7 @@ from .soundings.qc import Flag
 from .soundings.reduce import reduce_soundings, transducer_draft
 from .tide.separation import SeparationModel, build_separation, read_separation
 from .tide import GaugeSource, RiverTide, TideFlag, read_gauge_sources
+from .utc import seconds_since
 
 __all__ = ["process", "SurveyResult", "position_epochs"]
 
@@ -201,7 +202,7 @@ def position_epochs(cfg: SurveyConfig, antennas: dict, projector: Projector) -> 
         heading, roll = np.full(len(t), np.nan), np.zeros(len(t))
     if len(t) < 2:
         raise InputFormatError("fewer than 2 GNSS epochs with positions: cannot position the survey")
-    ts = timebase.seconds_since(t, t[0])
+    ts = seconds_since(t, t[0])
     poor_h, poor_p = (flags & _POOR_HEIGHT) != 0, (flags & _POOR_POSITION) != 0
     roll = np.where(poor_h, 0.0, roll)
     if "starboard" in enu:
@@ -563,7 +564,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     flags = apply_qc(cfg, sound, beyond, sound.time_flags.to_numpy() | tilt_flags)
     t0 = epochs.time.iloc[0]
     moving = ~qc.stops(np.nan_to_num(epochs.speed_ms.to_numpy()), cfg["qc"]["stop_speed_ms"])
-    epoch_pass, directions = qc.split_passes(timebase.seconds_since(epochs.time, t0), es, moving)
+    epoch_pass, directions = qc.split_passes(seconds_since(epochs.time, t0), es, moving)
     epochs["pass"] = epoch_pass
     # a ping belongs to the pass of the epoch just before it
     k = np.clip(np.searchsorted(epochs.time.to_numpy(), sound.time.to_numpy(), "right") - 1, 0, len(epochs) - 1)

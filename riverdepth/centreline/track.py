@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import CentrelineError
+from ..utc import seconds_since
 
 __all__ = ["continuous_segments", "track_budget"]
 
@@ -40,10 +41,7 @@ def _as_seconds(time, shape, where="time") -> np.ndarray:
     if np.issubdtype(t.dtype, np.datetime64):
         t = t.astype("datetime64[ns]")
         nat = np.isnat(t)
-        base = t[~nat].min() if (~nat).any() else np.datetime64(0, "ns")
-        sec = (t - base).astype(np.int64) / 1e9
-        sec[nat] = np.nan
-        return sec
+        return seconds_since(t, t[~nat].min() if (~nat).any() else np.datetime64(0, "ns"))
     if not np.issubdtype(t.dtype, np.number):
         raise CentrelineError(f"{where} has dtype {t.dtype}; give datetime64 times or seconds")
     return t.astype(float)

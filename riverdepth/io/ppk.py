@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputFileError, InputFormatError
+from ..utc import seconds_since
 
 __all__ = ["write_pos", "read_pos", "PosSolution", "POS_QUALITY"]
 
@@ -43,7 +44,7 @@ def write_pos(path, time_gpst, lat, lon, height, q, ns, sdn, sde, sdu,
         stamps = [s.replace("-", "/").replace("T", " ")[:23] for s in np.datetime_as_string(t, unit="ms")]
         tcol = "  GPST                 "
     elif time_format == "week":
-        sec = (t - _GPS_EPOCH) / np.timedelta64(1, "s")
+        sec = seconds_since(t, _GPS_EPOCH)
         week = np.floor(sec / 604800).astype(int)
         tow = sec - week * 604800
         stamps = [f"{w:4d} {s:10.3f}" for w, s in zip(week, tow)]

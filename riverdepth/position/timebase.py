@@ -1,4 +1,4 @@
-"""One UTC time base: latency, seconds since an epoch, interpolation of sensor series to ping times.
+"""One UTC time base: latency, clock repair, interpolation of sensor series to ping times.
 
 Interpolation never bridges a gap in the source longer than ``max_gap_s``: those query times come back
 NaN with ``ok = False`` so the caller can flag them.
@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["apply_latency", "seconds_since", "sort_unique", "interp_at", "interp_angle_deg", "repair_clock"]
+from ..utc import seconds_since
+
+__all__ = ["apply_latency", "sort_unique", "interp_at", "interp_angle_deg", "repair_clock"]
 
 _NS = np.timedelta64(1, "ns")
 
@@ -16,13 +18,6 @@ _NS = np.timedelta64(1, "ns")
 def apply_latency(t, latency_s: float) -> np.ndarray:
     """Measurement time of records logged ``latency_s`` seconds after they were measured."""
     return np.asarray(t, "datetime64[ns]") - np.timedelta64(int(round(latency_s * 1e9)), "ns")
-
-
-def seconds_since(t, epoch) -> np.ndarray:
-    """Float seconds of ``t`` since ``epoch`` (NaT → NaN); float64 keeps µs resolution over a day."""
-    t = np.asarray(t, "datetime64[ns]")
-    out = (t - np.datetime64(epoch, "ns")) / np.timedelta64(1, "s")
-    return np.where(np.isnat(t), np.nan, out)
 
 
 def sort_unique(t) -> tuple[np.ndarray, int]:
@@ -105,7 +100,7 @@ def repair_clock(t, *, min_step_s: float = 0.5):
     timed = np.flatnonzero(~np.isnat(t))
     if timed.size < 3:
         return t.copy(), suspect, events
-    sec = (t[timed] - t[timed[0]]) / np.timedelta64(1, "s")
+    sec = seconds_since(t[timed], t[timed[0]])
     dt = np.diff(sec)
     steady = float(np.median(dt[dt > 0])) if (dt > 0).any() else 0.0
     back = np.flatnonzero(dt < -min_step_s)

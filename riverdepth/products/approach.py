@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputFileError, InputFormatError
+from ..utc import seconds_since
 
 __all__ = ["read_landmarks", "gauge_targets", "nearest_approach", "pass_times", "APPROACH_COLUMNS"]
 
@@ -98,7 +99,7 @@ def nearest_approach(targets: pd.DataFrame, epochs: pd.DataFrame, *, max_gap_s: 
         x, y = grp["x"].to_numpy(float), grp["y"].to_numpy(float)
         if x.size < 2:
             continue
-        sec = (t - t[0]) / np.timedelta64(1, "s")
+        sec = seconds_since(t, t[0])
         seg = np.flatnonzero(np.diff(sec) <= max_gap_s)  # segment i joins epochs i and i+1
         if not seg.size:
             continue

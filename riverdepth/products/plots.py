@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..utc import seconds_since
 from .styles import DEPTH_BOUNDS, DEPTH_COLOURS, PASS_COLOURS
 
 __all__ = ["plot_profile", "plot_cd_height", "plot_track_chart", "plot_speed_heading", "plot_velocity_vectors",
@@ -312,7 +313,7 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     t = _utc(e.time)
     tnum = mdates.date2num(t)
     x, y = e.x.to_numpy(), e.y.to_numpy()
-    sec = (t - t[0]) / np.timedelta64(1, "s")
+    sec = seconds_since(t, t[0])
     gap = np.r_[False, np.diff(sec) > 10]  # do not draw across outages
     seg = np.stack([np.column_stack([x[:-1], y[:-1]]), np.column_stack([x[1:], y[1:]])], axis=1)[~gap[1:]]
     fig, ax = plt.subplots(figsize=_map_figsize(x, y))
@@ -395,7 +396,7 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
     t = _utc(e.time)
     ve, vn, ae, an = velocity_vectors(t, e.x, e.y)
     x, y = e.x.to_numpy(), e.y.to_numpy()
-    sec = (t - t[0]) / np.timedelta64(1, "s")
+    sec = seconds_since(t, t[0])
     # zoom windows: pass changes and the longest stop
     zooms = []
     passes = e["pass"].to_numpy()
@@ -631,7 +632,7 @@ def _shade_runs(ax, t, mask, **kw) -> None:
 
 
 def _gnss_gaps(ax, t, max_gap_s: float, label: bool = True) -> None:
-    sec = (t - t[0]) / np.timedelta64(1, "s")
+    sec = seconds_since(t, t[0])
     for k, i in enumerate(np.flatnonzero(np.diff(sec) > max_gap_s)):
         ax.axvspan(t[i], t[i + 1], color="#fcbba1", alpha=0.8, lw=0,
                    label=f"no GNSS (> {max_gap_s:g} s gap)" if (k == 0 and label) else None)
@@ -660,7 +661,7 @@ def plot_speed_heading(epochs, path, *, stop_speed: float = 0.5, max_gap_s: floa
     kn.set_ylabel("knots")
     a1.grid(alpha=0.3)
     a1.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=6, markerscale=6, frameon=False)
-    sec = (t - t[0]) / np.timedelta64(1, "s")
+    sec = seconds_since(t, t[0])
     for a, b in _runs(stopped):
         if sec[b - 1] - sec[a] >= 120:
             a1.annotate(f"stop {(sec[b - 1] - sec[a]) / 60:.0f} min", (t[a], 0.3), xytext=(2, 0),

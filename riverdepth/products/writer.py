@@ -40,6 +40,7 @@ from ..errors import InputFileError, OutputExistsError
 from ..io.atomic import atomic_write_text
 from ..io.gpkg import replace_layers, write_gpkg
 from ..soundings.qc import REJECTING, Flag
+from ..utc import seconds_since
 
 __all__ = ["PRODUCTS", "FIGURES", "check_outputs", "write_products", "sounding_columns", "regrid", "rereport",
            "grid_params", "LAYER_DESCRIPTIONS"]
@@ -250,7 +251,7 @@ def _layers(result, soundings: pd.DataFrame, *, stations_every: float, landmarks
         if len(grp) < 2:
             continue
         t = grp.time.to_numpy("datetime64[ns]")
-        sec = (t - t[0]) / np.timedelta64(1, "s")
+        sec = seconds_since(t, t[0])
         pieces = np.split(np.arange(len(grp)), np.flatnonzero(np.diff(sec) > max(gap_s, 10.0)) + 1)
         lines = [shapely.linestrings(grp[["x", "y"]].to_numpy()[i]) for i in pieces if i.size >= 2]
         length = float(sum(ln.length for ln in lines))

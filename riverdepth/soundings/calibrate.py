@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..position import motion, timebase
 from ..errors import ConfigError
+from ..position import motion, timebase
+from ..utc import seconds_since
 
 __all__ = [
     "sound_speed", "correct_sound_speed", "bar_check", "BarCheck", "estimate_latency", "LatencyEstimate",
@@ -224,7 +225,7 @@ def estimate_latency(time, depth, height, *, usable=None, chainage=None, offset=
         raise ConfigError(f"estimate_latency: {order.size} usable soundings with time, depth and height; need 50 or more")
     t, d, h = t[order], d[order], h[order]
     if smooth_s > 0:  # the same running mean on both series: white noise would make the scan ripple
-        ts = timebase.seconds_since(t, t[0])   # between whole-ping and half-ping shifts
+        ts = seconds_since(t, t[0])   # between whole-ping and half-ping shifts
         d = d - motion.heave_from_height(ts, d, window_s=smooth_s)
         h = h - motion.heave_from_height(ts, h, window_s=smooth_s)
     have_passes = chainage is not None and offset is not None and passes is not None
@@ -259,7 +260,7 @@ def _block_sums(values, block, n_blocks):
 
 
 def _heave_misfits(t, d, h, scan, window_s, block_s):
-    ts = timebase.seconds_since(t, t[0])
+    ts = seconds_since(t, t[0])
     block = np.floor(ts / block_s).astype(np.int64)
     nb = int(block.max()) + 1
     sums, counts = np.zeros((nb, scan.size)), np.zeros((nb, scan.size))

@@ -13,6 +13,8 @@ import enum
 import numpy as np
 import pandas as pd
 
+from ..utc import seconds_since
+
 __all__ = [
     "Flag", "REJECTING", "HEIGHT_REJECTING", "flag_names", "depth_gate", "multiple_echoes", "spikes", "stops",
     "speed_limits", "gnss_quality", "flags_at", "tilt", "beam_tilt_deg", "depth_rate", "steep_slope", "split_passes",
@@ -279,7 +281,7 @@ def depth_rate(time, depth, usable, *, window_s: float = 5.0, min_samples: int =
     if order.size == 0:
         return out
     t_all = np.asarray(time, "datetime64[ns]")[order]
-    ts = (t_all - t_all[0]) / np.timedelta64(1, "s")
+    ts = seconds_since(t_all, t_all[0])
     d = np.asarray(depth, float)[order]
     use = np.asarray(usable, bool)[order] & np.isfinite(d)
     tu, du = ts[use], d[use]

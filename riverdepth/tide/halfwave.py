@@ -19,10 +19,9 @@ import numpy as np
 
 from ..errors import TideError
 from ..io.tides import parse_utc
+from ..utc import seconds_since
 
 __all__ = ["halfwave_level", "halfwave_level_rows"]
-
-_NS_PER_S = 1e9
 
 
 def _sine_halfwave(t, t_i, h_i, t_j, h_j):
@@ -65,13 +64,6 @@ def as_utc_ns(x, *, what: str = "time") -> np.ndarray:
         raise TideError(f"{what}: cannot read as UTC times ({exc}); expected datetime64, ISO 8601 strings "
                         "such as '2006-08-02T03:28:00Z' or datetime objects") from None
     return np.asarray(idx.tz_localize(None).to_numpy(dtype="datetime64[ns]")).reshape(arr.shape)
-
-
-def seconds_since(t_ns: np.ndarray, epoch: np.datetime64) -> np.ndarray:
-    """``datetime64[ns]`` → float seconds after ``epoch`` (NaT → NaN). Relative seconds keep µs precision."""
-    t_ns = np.asarray(t_ns, dtype="datetime64[ns]")
-    out = (t_ns - epoch).astype(np.int64) / _NS_PER_S
-    return np.where(np.isnat(t_ns), np.nan, out)
 
 
 # --------------------------------------------------------------------------------------------------

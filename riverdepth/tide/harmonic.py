@@ -25,7 +25,8 @@ import numpy as np
 
 from ..errors import TideError
 from ..io.atomic import atomic_write_text
-from .sources import Events, GaugeSource, find_extremes, read_json_document, to_ns, to_seconds
+from ..utc import to_ns, to_seconds
+from .sources import Events, GaugeSource, find_extremes, read_json_document
 
 __all__ = ["HarmonicSource", "EQUILIBRIUM_INFERENCE"]
 

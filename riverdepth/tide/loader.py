@@ -19,12 +19,13 @@ from pathlib import Path
 from ..errors import InputFormatError, TideError
 from ..io.tides import (GaugeSpec, file_content, read_extremes_file, read_gauge_index, read_series_file,
     warn_datum_mismatch)
+from ..utc import to_seconds
 from .harmonic import HarmonicSource
 from .river import RiverTide
 from .secondary import SecondarySource
 from .series import SeriesSource
 from .shape import ShapeModel, ShapeSource, learn_shape
-from .sources import ConstantSource, GaugeSource, TableSource, to_seconds
+from .sources import ConstantSource, GaugeSource, TableSource
 
 __all__ = ["load_tide_source", "read_gauge_sources", "build_sources", "source_from_file", "CENTRELINE_FILE",
            "MAX_GAUGE_OFFSET_M"]

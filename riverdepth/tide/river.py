@@ -44,9 +44,10 @@ import numpy as np
 
 from ..errors import RiverdepthWarning, TideError
 from ..io.tides import Gauge
+from ..utc import to_ns, to_seconds
 from .halfwave import as_utc_ns
 from .pairing import EventPairs, pair_events
-from .sources import GaugeSource, TableSource, to_ns, to_seconds
+from .sources import GaugeSource, TableSource
 
 __all__ = ["RiverTide", "TideResult", "TideFlag", "EventPairs", "as_source"]
 

@@ -17,7 +17,8 @@ import numpy as np
 from ..errors import TideError
 from ..io.tides import TideSeries
 from ..position.timebase import interp_at
-from .sources import DEFAULT_SIGMA_M, Events, GaugeSource, find_extremes, to_ns, to_seconds
+from ..utc import to_ns, to_seconds
+from .sources import DEFAULT_SIGMA_M, Events, GaugeSource, find_extremes
 
 __all__ = ["SeriesSource"]
 

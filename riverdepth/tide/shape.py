@@ -39,7 +39,8 @@ import numpy as np
 
 from ..errors import InputFormatError, TideError
 from ..io.atomic import atomic_write_text
-from .sources import Events, TableSource, find_extremes, interval_index, is_high, read_json_document, to_seconds
+from ..utc import to_seconds
+from .sources import Events, TableSource, find_extremes, interval_index, is_high, read_json_document
 
 __all__ = ["ShapeModel", "ShapeSource", "learn_shape", "table_events_over", "PHASES"]
 

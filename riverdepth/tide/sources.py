@@ -36,9 +36,10 @@ import numpy as np
 
 from ..errors import InputFileError, InputFormatError, RiverdepthWarning, TideError
 from ..io.tides import Gauge
+from ..utc import to_ns, to_seconds
 from .halfwave import _sine_halfwave, as_utc_ns
 
-__all__ = ["GaugeSource", "TableSource", "ConstantSource", "Events", "find_extremes", "to_seconds", "to_ns",
+__all__ = ["GaugeSource", "TableSource", "ConstantSource", "Events", "find_extremes",
            "HIGH_KINDS", "LOW_KINDS", "DEFAULT_SIGMA_M"]
 
 HIGH_KINDS = ("HW", "AG")
@@ -50,7 +51,6 @@ LOW_KINDS = ("LW", "LW1", "LW2")
 #: secondary: added (in quadrature) to the reference's, constant: a regulated level.
 DEFAULT_SIGMA_M = {"tables_range_fraction": 0.05, "series": 0.02, "secondary_extra": 0.10, "constant": 0.05}
 
-_NS = 1e9
 
 
 def read_json_document(path, fmt: str, what: str, writer: str, *, expected: str | None = None) -> dict:
@@ -65,22 +65,6 @@ def read_json_document(path, fmt: str, what: str, writer: str, *, expected: str 
     if not isinstance(d, dict) or d.get("format") != fmt:
         raise InputFormatError(f"{path}: not {expected or fmt} (written by {writer})")
     return d
-
-
-def to_seconds(t_ns) -> np.ndarray:
-    """``datetime64`` → float seconds since 1970-01-01 (NaT → NaN)."""
-    t = np.asarray(t_ns, dtype="datetime64[ns]")
-    out = t.astype(np.int64) / _NS
-    return np.where(np.isnat(t), np.nan, out)
-
-
-def to_ns(t_s) -> np.ndarray:
-    """Float seconds since 1970-01-01 → ``datetime64[ns]`` (NaN → NaT)."""
-    t = np.asarray(t_s, dtype=float)
-    ok = np.isfinite(t)
-    out = np.full(t.shape, np.datetime64("NaT"), dtype="datetime64[ns]")
-    out[ok] = np.round(t[ok] * _NS).astype(np.int64).astype("datetime64[ns]")
-    return out
 
 
 class Events(NamedTuple):
