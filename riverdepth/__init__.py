@@ -16,7 +16,7 @@ __version__ = "0.1.0"
 
 from .errors import RiverdepthError
 from .config import SurveyConfig, load_config
-from .soundings.qc import Flag
+from .flags import Flag
 from .io.nmea import read_nmea
 from .io.ppk import read_pos
 from .io.tides import Gauge, read_tide_tables

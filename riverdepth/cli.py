@@ -1,4 +1,5 @@
-"""The ``riverdepth`` command: one function per subcommand, shared options defined once."""
+"""The ``riverdepth`` command: one function per subcommand, shared options defined once; option defaults
+come from the survey.toml schema (:mod:`riverdepth.config`)."""
 
 from __future__ import annotations
 
@@ -9,8 +10,22 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from . import __version__
-from .errors import RiverdepthError
+from .centreline.line import Centreline, parse_lat_lon
+from .config import CentrelineSettings, ProductsSettings
+from .errors import OutputExistsError, RiverdepthError
+from .geodesy import Projector, resolve_crs
+from .io.atomic import atomic_write_text
+from .io.inspect import format_report, inspect_log
+from .io.tides import write_series_csv
+from .io.vectors import locate_points, read_points, read_track, write_centreline
+from .pipeline import process
+from .products import check_outputs, regrid, rereport
+from .sim import SimConfig, simulate_day
+from .tide import load_tide_source
+from .tide.query import level_at, parse_step, plot_day, resolve_place, series_between
 
 log = logging.getLogger("riverdepth")
 
@@ -55,8 +70,6 @@ def _summary_lines(summary: dict) -> list[str]:
 
 
 def cmd_process(args) -> int:
-    from .pipeline import process
-
     t0 = time.perf_counter()
     result = process(args.config, args.output, overwrite=args.overwrite, progress=not args.quiet,
                      products=args.products)
@@ -71,8 +84,6 @@ def cmd_process(args) -> int:
 
 
 def cmd_grid(args) -> int:
-    from .products.writer import regrid
-
     overrides = {"cell_m": args.cell, "anisotropy": args.anisotropy, "corridor_across_m": args.corridor_across,
                  "corridor_along_m": args.corridor_along, "grid_extent": args.extent,
                  "contour_interval_m": args.contour_interval, "cross_sections_m": args.sections}
@@ -89,8 +100,6 @@ def cmd_grid(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from .products.writer import rereport
-
     path = rereport(args.folder)
     if not args.quiet:
         print(f"wrote {path} — open it in a browser")
@@ -98,10 +107,6 @@ def cmd_report(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    from .pipeline import process
-    from .products.writer import check_outputs
-    from .sim import SimConfig, simulate_day
-
     folder = Path(args.folder)
     out = folder / "out"
     if (folder / "survey.toml").exists() and not args.overwrite:
@@ -126,8 +131,6 @@ def cmd_demo(args) -> int:
 
 
 def cmd_inspect(args) -> int:
-    from .io.inspect import format_report, inspect_log
-
     reports = [inspect_log(path) for path in args.logs]
     if args.json:
         print(json.dumps(reports[0] if len(reports) == 1 else reports, indent=2, default=str))
@@ -137,8 +140,6 @@ def cmd_inspect(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from .sim import SimConfig, simulate_day
-
     folder = Path(args.folder)
     if (folder / "survey.toml").exists() and not args.overwrite:
         raise RiverdepthError(f"{folder}: already holds a survey; pass --overwrite to regenerate it")
@@ -149,16 +150,11 @@ def cmd_simulate(args) -> int:
 
 
 def _tide_source(args):
-    from .centreline.line import Centreline
-    from .tide import load_tide_source
-
     line = Centreline.read(args.centreline, "auto") if args.centreline else None
     return load_tide_source(args.source, centreline=line, beyond=args.beyond), line
 
 
 def cmd_tide_level(args) -> int:
-    from .tide.query import level_at, resolve_place
-
     src, line = _tide_source(args)
     info = level_at(src, resolve_place(src, args.chainage_km, args.at, centreline=line), args.time)
     if args.json:
@@ -179,12 +175,6 @@ def cmd_tide_level(args) -> int:
 
 
 def cmd_tide_series(args) -> int:
-    import numpy as np
-
-    from .errors import OutputExistsError
-    from .io.tides import write_series_csv
-    from .tide.query import parse_step, resolve_place, series_between
-
     src, line = _tide_source(args)
     place = resolve_place(src, args.chainage_km, args.at, centreline=line)
     t, level, _ = series_between(src, place, args.start, args.end, parse_step(args.step))
@@ -202,9 +192,6 @@ def cmd_tide_series(args) -> int:
 
 
 def cmd_tide_plot(args) -> int:
-    from .errors import OutputExistsError
-    from .tide.query import plot_day, resolve_place
-
     src, line = _tide_source(args)
     places = [resolve_place(src, km, None, centreline=line) for km in args.chainage_km or []]
     if args.at:
@@ -230,22 +217,12 @@ def _line_options(q) -> None:
 
 
 def _oriented(line, args):
-    from .centreline.line import parse_lat_lon
-    from .geodesy import Projector
-
     if args.mouth:
         return line.oriented(*Projector(line.crs).forward(*parse_lat_lon(args.mouth, "--mouth")))
     return line.reversed() if args.reverse else line
 
 
 def cmd_centreline_fit(args) -> int:
-    import numpy as np
-
-    from .centreline.line import Centreline
-    from .errors import OutputExistsError
-    from .geodesy import Projector, resolve_crs
-    from .io.vectors import read_track, write_centreline
-
     out = Path(args.output)
     if out.exists() and not args.overwrite:
         raise OutputExistsError(f"{out}: exists; pass --overwrite to replace it")
@@ -279,11 +256,6 @@ def cmd_centreline_fit(args) -> int:
 
 
 def cmd_chainage(args) -> int:
-    from .centreline.line import Centreline
-    from .errors import OutputExistsError
-    from .io.atomic import atomic_write_text
-    from .io.vectors import locate_points, read_points
-
     line = Centreline.read(args.centreline, args.crs, layer=args.layer, distance=args.distance, height_m=args.height)
     line = _oriented(line, args)
     table = read_points(args.points)
@@ -354,13 +326,18 @@ def build_parser() -> argparse.ArgumentParser:
                        epilog="example:\n  riverdepth grid out/ --cell 5 --sections 12000 12500 13000\n"
                               "  riverdepth report out/            # then refresh the report")
     p.add_argument("folder", metavar="FOLDER", help="output folder of `riverdepth process`")
-    p.add_argument("--cell", type=float, metavar="M", help="cell size, m (default 10)")
-    p.add_argument("--anisotropy", type=float, metavar="RATIO", help="along:across ratio of the variogram (default 3)")
-    p.add_argument("--corridor-across", type=float, metavar="M", help="surveyed corridor half-width across, m (20)")
-    p.add_argument("--corridor-along", type=float, metavar="M", help="surveyed corridor reach along, m (200)")
+    d = ProductsSettings  # defaults of [products]; unset options keep the survey's own settings
+    p.add_argument("--cell", type=float, metavar="M", help=f"cell size, m (default {d.cell_m:g})")
+    p.add_argument("--anisotropy", type=float, metavar="RATIO",
+                   help=f"along:across ratio of the variogram (default {d.anisotropy:g})")
+    p.add_argument("--corridor-across", type=float, metavar="M",
+                   help=f"surveyed corridor half-width across, m ({d.corridor_across_m:g})")
+    p.add_argument("--corridor-along", type=float, metavar="M",
+                   help=f"surveyed corridor reach along, m ({d.corridor_along_m:g})")
     p.add_argument("--extent", choices=["band", "corridor"], help="grid the band between passes too, or only the "
-                                                                  "surveyed corridor (default band)")
-    p.add_argument("--contour-interval", type=float, metavar="M", help="contour interval, m (default 1)")
+                                                                  f"surveyed corridor (default {d.grid_extent})")
+    p.add_argument("--contour-interval", type=float, metavar="M",
+                   help=f"contour interval, m (default {d.contour_interval_m:g})")
     p.add_argument("--sections", type=float, nargs="+", metavar="CHAINAGE_M", help="cross-section chainages, m")
     _common(p)
     p.set_defaults(func=cmd_grid)
@@ -453,12 +430,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("tracks", nargs="+", metavar="TRACK",
                    help="RTKLIB .pos, NMEA log (GGA), CSV of lat/lon [time], or GeoPackage/GeoJSON of points")
     p.add_argument("-o", "--output", required=True, metavar="FILE", help="centreline file: .gpkg (with km posts), .geojson or .csv")
-    p.add_argument("--spacing", type=float, default=50.0, metavar="M", help="chainage bin for averaging the passes (default 50)")
-    p.add_argument("--smooth", type=float, default=1000.0, metavar="M",
-                   help="smoothing window along the river (default 1000; about 2× the river width, less than its bends)")
+    c = CentrelineSettings
+    p.add_argument("--spacing", type=float, default=c.fit_spacing_m, metavar="M",
+                   help=f"chainage bin for averaging the passes (default {c.fit_spacing_m:g})")
+    p.add_argument("--smooth", type=float, default=c.fit_smooth_m, metavar="M",
+                   help=f"smoothing window along the river (default {c.fit_smooth_m:g}; about 2× the river width, less "
+                        "than its bends)")
     p.add_argument("--tolerance", type=float, default=0.05, metavar="M",
                    help="convergence and simplification tolerance (default 0.05)")
-    p.add_argument("--stations", type=float, default=1000.0, metavar="M", help="km-post interval in the GeoPackage (default 1000)")
+    p.add_argument("--stations", type=float, default=ProductsSettings.station_interval_m, metavar="M",
+                   help=f"km-post interval in the GeoPackage (default {ProductsSettings.station_interval_m:g})")
     p.add_argument("--json", action="store_true", help="print the fit report as JSON")
     p.add_argument("--overwrite", action="store_true", help="replace FILE if it exists")
     _line_options(p)

@@ -1,8 +1,17 @@
-"""survey.toml: schema, loading and validation (every message names the file and key)."""
+"""survey.toml: the one schema of every setting, its loading and validation.
+
+Each ``[section]`` of survey.toml is a frozen dataclass below; each of its fields is one key, declared once
+with its kind, default and meaning (:func:`_key`). Everything else comes from these declarations: the
+validation of a survey.toml (every message names the file and key), the typed settings the stages receive
+(``cfg.gnss.max_gap_s``), :data:`SCHEMA`, the defaults of :class:`riverdepth.products.grid.GridParams` and
+of the CLI options, and the key table of the README (:func:`markdown_table`, checked by the tests).
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as dt
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -10,103 +19,269 @@ from typing import Any
 
 from .errors import ConfigError, InputFileError
 
-__all__ = ["SurveyConfig", "load_config", "SCHEMA"]
+__all__ = ["SurveyConfig", "load_config", "SCHEMA", "SECTIONS", "REQUIRED", "markdown_table", "SurveySettings",
+           "GnssSettings", "SounderSettings", "VesselSettings", "CentrelineSettings", "TideSettings", "QcSettings",
+           "TruthSettings", "ProductsSettings"]
 
-# section -> key -> (type, default). A default of REQUIRED means the key must be given; None = optional.
-REQUIRED = object()
-_PATH, _FLOAT, _STR, _VEC3, _INT = "path", "number", "string", "[x, y, z] in metres", "integer"
 
-SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
-    "survey": {"name": (_STR, "survey"), "crs": (_STR, "auto"), "date": (_STR, None)},
-    "gnss": {
-        "port_pos": (_PATH, None), "starboard_pos": (_PATH, None), "nmea": (_PATH, None),
-        "latency_s": (_FLOAT, 0.0), "max_gap_s": (_FLOAT, 3.0), "dead_reckoning_s": (_FLOAT, 10.0),
-        "min_satellites": (_INT, 5), "max_sdu_m": (_FLOAT, 0.10), "max_sdh_m": (_FLOAT, 0.10), "max_hdop": (_FLOAT, 4.0),
-    },
-    "sounder": {"log": (_PATH, REQUIRED), "latency_s": (_FLOAT, 0.0), "sentence": (_STR, "auto"),
-                "beam_half_angle_deg": (_FLOAT, 4.0), "nominal_sound_speed_ms": (_FLOAT, None),
-                "sound_speed_ms": (_FLOAT, None), "water_temperature_c": (_FLOAT, None), "salinity_psu": (_FLOAT, None)},
-    "vessel": {
-        "port_antenna": (_VEC3, (0.0, 0.0, 0.0)), "starboard_antenna": (_VEC3, None),
-        "transducer": (_VEC3, REQUIRED), "waterline_z": (_FLOAT, 0.0),
-        "squat_coefficient": (_FLOAT, 0.0), "pitch_deg": (_FLOAT, 0.0), "heave_sigma_m": (_FLOAT, 0.02),
-    },
-    "centreline": {"file": (_PATH, None), "layer": (_STR, None), "reverse": ("boolean", False),
-                   "fit_spacing_m": (_FLOAT, 50.0), "fit_smooth_m": (_FLOAT, 1000.0), "mouth": (_STR, None),
-                   "distance": (_STR, "grid"), "height_m": (_FLOAT, None)},
-    "tide": {"tables": (_PATH, None), "beyond_gauges": (_STR, "hold"), "constant_level_m": (_FLOAT, None),
-             "mode": (_STR, "tables"), "separation_model": (_PATH, None)},
-    "qc": {
-        "min_depth_m": (_FLOAT, 0.3), "max_depth_m": (_FLOAT, 100.0), "stop_speed_ms": (_FLOAT, 0.5),
-        "multiple_echo_window_s": (_FLOAT, 20.0), "multiple_echo_tolerance": (_FLOAT, 0.15),
-        "max_offset_m": (_FLOAT, 2000.0), "profile_bin_m": (_FLOAT, 100.0), "cd_bin_m": (_FLOAT, 500.0),
-        "max_speed_ms": (_FLOAT, 6.0), "max_tilt_deg": (_FLOAT, 10.0),
-        "spike_window_s": (_FLOAT, 10.0), "spike_n_mad": (_FLOAT, 5.0), "spike_min_m": (_FLOAT, 0.3),
-        "latency_uncertainty_s": (_FLOAT, 0.05), "steep_slope_limit_m": (_FLOAT, 0.10),
-        "estimate_latency": ("boolean", True),
-    },
-    "truth": {"dir": (_PATH, None)},
-    "products": {"cell_m": (_FLOAT, 10.0), "anisotropy": (_FLOAT, 3.0), "corridor_across_m": (_FLOAT, 20.0),
-                 "corridor_along_m": (_FLOAT, 200.0), "grid_extent": (_STR, "band"),
-                 "contour_interval_m": (_FLOAT, 1.0), "cross_sections_m": ("list of numbers", None),
-                 "landmarks": (_PATH, None), "river_polygon": (_PATH, None), "station_interval_m": (_FLOAT, 1000.0)},
+class _Required:
+    def __repr__(self) -> str:
+        return "REQUIRED"
+
+
+#: Default of a key that survey.toml must give.
+REQUIRED: Any = _Required()
+
+_PATH, _FLOAT, _STR, _VEC3, _INT, _BOOL, _NUMBERS = (
+    "path", "number", "string", "[x, y, z] in metres", "integer", "boolean", "list of numbers")
+
+
+def _key(kind: str, default, meaning: str, *, choices: tuple = (), shown: str | None = None):
+    """One key of survey.toml: its kind, default (:data:`REQUIRED` when it must be given), meaning for the
+    README, allowed values, and how the README shows the default when not by its value."""
+    return field(default=default, metadata={"kind": kind, "meaning": meaning, "choices": choices, "shown": shown})
+
+
+@dataclass(frozen=True)
+class SurveySettings:
+    name: str = _key(_STR, "survey", "title used in products")
+    crs: str = _key(_STR, "auto", '`"auto"` (UTM zone of the survey) or a projected CRS such as `"EPSG:32750"`')
+    date: str | None = _key(_STR, None, "UTC date `YYYY-MM-DD` for time-only sentences when a log has no RMC/ZDA")
+
+
+@dataclass(frozen=True)
+class GnssSettings:
+    port_pos: Path | None = _key(_PATH, None, "RTKLIB `.pos` file of the port (or only) antenna")
+    starboard_pos: Path | None = _key(_PATH, None, "RTKLIB `.pos` file of the starboard antenna (optional)")
+    nmea: Path | None = _key(_PATH, None, "NMEA GGA/RMC/ZDA log; used for positions when no `.pos` is given")
+    latency_s: float = _key(_FLOAT, 0.0, "GNSS time tag latency, s")
+    max_gap_s: float = _key(_FLOAT, 3.0, "longest GNSS gap bridged by interpolation, s")
+    dead_reckoning_s: float = _key(_FLOAT, 10.0, "longer gaps, up to this, are bridged from the last speed and "
+                                                 "course (`DEAD_RECKONED`, no height), s")
+    min_satellites: int = _key(_INT, 5, "fewer satellites flag the epoch `GNSS_STD`")
+    max_sdu_m: float = _key(_FLOAT, 0.10, "GNSS up standard deviation limit (`GNSS_STD` beyond it), m")
+    max_sdh_m: float = _key(_FLOAT, 0.10, "GNSS horizontal standard deviation limit (`GNSS_STD` beyond it), m")
+    max_hdop: float = _key(_FLOAT, 4.0, "HDOP limit of NMEA fixes (`GNSS_STD` beyond it)")
+
+
+@dataclass(frozen=True)
+class SounderSettings:
+    log: Path = _key(_PATH, REQUIRED, "echo-sounder NMEA log")
+    latency_s: float = _key(_FLOAT, 0.0, "sounder latency: the logger stamp minus the true ping time, s")
+    sentence: str = _key(_STR, "auto", "`auto` (DPT, else DBT, else DBS), `DPT`, `DBT` or `DBS`",
+                         choices=("auto", "DPT", "DBT", "DBS"))
+    beam_half_angle_deg: float = _key(_FLOAT, 4.0, "half the beam width: tilt beyond it is corrected "
+                                                   "(`TILT_CORRECTED`)")
+    nominal_sound_speed_ms: float | None = _key(_FLOAT, None, "sound speed set in the echo sounder; with one of "
+                                                              "the next three, depths are scaled to the actual speed")
+    sound_speed_ms: float | None = _key(_FLOAT, None, "the actual sound speed, m/s")
+    water_temperature_c: float | None = _key(_FLOAT, None, "or the water temperature for it (Coppens' equation), °C")
+    salinity_psu: float | None = _key(_FLOAT, None, "and the salinity with the temperature, PSU", shown="0")
+
+
+@dataclass(frozen=True)
+class VesselSettings:
+    port_antenna: tuple[float, float, float] = _key(_VEC3, (0.0, 0.0, 0.0), "offset `[x, y, z]` m of the port "
+                                                    "antenna from the reference point: x forward, y starboard, z down",
+                                                    shown="`[0, 0, 0]`")
+    starboard_antenna: tuple[float, float, float] | None = _key(_VEC3, None, "offset of the starboard antenna, m")
+    transducer: tuple[float, float, float] = _key(_VEC3, REQUIRED, "offset of the transducer, m")
+    waterline_z: float = _key(_FLOAT, 0.0, "z of the static waterline, m")
+    squat_coefficient: float = _key(_FLOAT, 0.0, "squat (m) = coefficient × speed² (m/s)")
+    pitch_deg: float = _key(_FLOAT, 0.0, "static trim, bow up positive")
+    heave_sigma_m: float = _key(_FLOAT, 0.02, "1σ of the heave left after the GNSS high-pass, in the TVU")
+
+
+@dataclass(frozen=True)
+class CentrelineSettings:
+    file: Path | None = _key(_PATH, None, "CSV (`latitude_deg,longitude_deg` from the mouth upstream), GeoJSON, "
+                                          "GeoPackage or Shapefile; omit to fit from the track")
+    layer: str | None = _key(_STR, None, "layer name in the file")
+    reverse: bool = _key(_BOOL, False, "reverse the line's direction")
+    fit_spacing_m: float = _key(_FLOAT, 50.0, "fitting from the track: chainage bin, m")
+    fit_smooth_m: float = _key(_FLOAT, 1000.0, "fitting from the track: smoothing window (about 2× the river "
+                                               "width, shorter than its bends), m")
+    mouth: str | None = _key(_STR, None, '`"lat,lon"`: chainage 0 at the end of the line nearer this point (else '
+                                        "the file's direction, checked against the tide lag; a fitted line is turned "
+                                        "by the tide lag)")
+    distance: str = _key(_STR, "grid", "chainage in `grid` metres of the CRS or true `ground` metres at "
+                                       "`height_m`", choices=("grid", "ground"))
+    height_m: float | None = _key(_FLOAT, None, "ellipsoidal height for `ground` distance", shown="median GNSS "
+                                                                                                "waterline height")
+
+
+@dataclass(frozen=True)
+class TideSettings:
+    tables: Path | None = _key(_PATH, None, "tide-table directory (below); omit for a constant level")
+    beyond_gauges: str = _key(_STR, "hold", "beyond the end gauges: `hold` the nearest or `refuse`",
+                              choices=("hold", "refuse"))
+    constant_level_m: float | None = _key(_FLOAT, None, "level above CD when there are no tables (lakes, impounded "
+                                                        "reaches)", shown="0")
+    mode: str = _key(_STR, "tables", "`tables` (tide from the gauges) or `gnss` (tide = GNSS water surface − CD "
+                                     "height of a separation model)", choices=("tables", "gnss"))
+    separation_model: Path | None = _key(_PATH, None, "a `cd_separation.csv` from an earlier day; with tables too, "
+                                                      "both reductions are compared in `summary.json`")
+
+
+@dataclass(frozen=True)
+class QcSettings:
+    min_depth_m: float = _key(_FLOAT, 0.3, "depth gate: shallowest depth, m")
+    max_depth_m: float = _key(_FLOAT, 100.0, "depth gate: deepest depth, m")
+    stop_speed_ms: float = _key(_FLOAT, 0.5, "below this speed the boat counts as stopped, m/s")
+    multiple_echo_window_s: float = _key(_FLOAT, 20.0, "window of the local depth of the 2×/3× echo test, s")
+    multiple_echo_tolerance: float = _key(_FLOAT, 0.15, "relative tolerance of the 2×/3× echo test")
+    max_offset_m: float = _key(_FLOAT, 2000.0, "soundings farther from the centreline are flagged "
+                                               "`BEYOND_CENTRELINE`, m")
+    profile_bin_m: float = _key(_FLOAT, 100.0, "chainage bin of the depth profile, m")
+    cd_bin_m: float = _key(_FLOAT, 500.0, "chainage bin of the CD-height profile, m")
+    max_speed_ms: float = _key(_FLOAT, 6.0, "speed over ground limit (`SPEED`), m/s")
+    max_tilt_deg: float = _key(_FLOAT, 10.0, "beam tilt limit (`TILT`, rejected), degrees")
+    spike_window_s: float = _key(_FLOAT, 10.0, "spike filter: rolling window, s")
+    spike_n_mad: float = _key(_FLOAT, 5.0, "spike filter: MAD multiple")
+    spike_min_m: float = _key(_FLOAT, 0.3, "spike filter: absolute floor, m")
+    latency_uncertainty_s: float = _key(_FLOAT, 0.05, "`STEEP_SLOPE` where depth rate × this exceeds "
+                                                      "`steep_slope_limit_m`, s")
+    steep_slope_limit_m: float = _key(_FLOAT, 0.10, "see `latency_uncertainty_s`, m")
+    estimate_latency: bool = _key(_BOOL, True, "estimate the sounder latency from the data and report it "
+                                               "(never applied silently)")
+
+
+@dataclass(frozen=True)
+class TruthSettings:
+    dir: Path | None = _key(_PATH, None, "simulator truth folder: errors against truth go into `summary.json`")
+
+
+@dataclass(frozen=True)
+class ProductsSettings:
+    cell_m: float = _key(_FLOAT, 10.0, "cell size of the bed surface, m")
+    anisotropy: float = _key(_FLOAT, 3.0, "along : across ratio of the bed-surface variogram distance")
+    corridor_across_m: float = _key(_FLOAT, 20.0, "a cell is *surveyed* when a sounding lies within this ellipse: "
+                                                  "across, m")
+    corridor_along_m: float = _key(_FLOAT, 200.0, "… and along, m")
+    grid_extent: str = _key(_STR, "band", "`band`: grid the band between the passes too (marked interpolated); "
+                                          "`corridor`: only the surveyed corridor", choices=("band", "corridor"))
+    contour_interval_m: float = _key(_FLOAT, 1.0, "depth contour interval, m")
+    cross_sections_m: list[float] | None = _key(_NUMBERS, None, "chainages (m) of cross-sections, e.g. "
+                                                                "`[12000, 12500]`", shown="six spread over the reach")
+    landmarks: Path | None = _key(_PATH, None, "CSV `name,latitude_deg,longitude_deg[,kind]` of bridge piers, "
+                                               "jetties … for the nearest-approach table")
+    river_polygon: Path | None = _key(_PATH, None, "GeoPackage/GeoJSON/Shapefile polygon of the water area: the "
+                                                   "bed surface is clipped to it")
+    station_interval_m: float = _key(_FLOAT, 1000.0, "km-post spacing along the centreline, m")
+
+
+#: section name → its settings class, in survey.toml order
+SECTIONS: dict[str, type] = {
+    "survey": SurveySettings, "gnss": GnssSettings, "sounder": SounderSettings, "vessel": VesselSettings,
+    "centreline": CentrelineSettings, "tide": TideSettings, "qc": QcSettings, "truth": TruthSettings,
+    "products": ProductsSettings,
 }
 _REQUIRED_SECTIONS = ("sounder", "vessel")
-_CHOICES = {("products", "grid_extent"): ("band", "corridor"), ("centreline", "distance"): ("grid", "ground"), ("tide", "beyond_gauges"): ("hold", "refuse"), ("tide", "mode"): ("tables", "gnss"), ("sounder", "sentence"): ("auto", "DPT", "DBT", "DBS")}
+
+#: section → key → (kind, default): the schema as a plain table
+SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
+    name: {f.name: (f.metadata["kind"], f.default) for f in dataclasses.fields(cls)} for name, cls in SECTIONS.items()}
 
 
-@dataclass
+@dataclass(frozen=True)
 class SurveyConfig:
-    """Validated survey configuration; paths are absolute (resolved against the toml's folder)."""
+    """Validated survey configuration, one typed section per ``[section]``; paths are absolute (resolved
+    against the toml's folder). Change settings with :meth:`replace`, which validates the new values."""
 
     path: Path
-    sections: dict[str, dict[str, Any]] = field(default_factory=dict)
+    survey: SurveySettings = field(default_factory=SurveySettings)
+    gnss: GnssSettings = field(default_factory=GnssSettings)
+    sounder: SounderSettings = field(default_factory=SounderSettings)
+    vessel: VesselSettings = field(default_factory=VesselSettings)
+    centreline: CentrelineSettings = field(default_factory=CentrelineSettings)
+    tide: TideSettings = field(default_factory=TideSettings)
+    qc: QcSettings = field(default_factory=QcSettings)
+    truth: TruthSettings = field(default_factory=TruthSettings)
+    products: ProductsSettings = field(default_factory=ProductsSettings)
 
-    def __getitem__(self, section: str) -> dict[str, Any]:
-        return self.sections[section]
+    @property
+    def ppk(self) -> bool:
+        """Positions from post-processed RTKLIB solutions (else from an NMEA log)."""
+        return self.gnss.port_pos is not None
 
     def as_dict(self) -> dict[str, dict[str, Any]]:
-        """Plain JSON-friendly copy (paths as strings), for provenance."""
-        return {s: {k: (str(v) if isinstance(v, Path) else v) for k, v in kv.items()} for s, kv in self.sections.items()}
+        """Plain JSON-friendly copy (paths as strings, offsets as lists), for provenance."""
+        return {name: {k: _plain(v) for k, v in dataclasses.asdict(getattr(self, name)).items()} for name in SECTIONS}
+
+    def replace(self, section: str, **changes) -> "SurveyConfig":
+        """A copy with keys of one section changed, each checked like a survey.toml value; relative paths
+        are taken against the survey.toml's folder. ``cfg.replace("sounder", latency_s=0.5)``."""
+        keys = _section_keys(section, self.path)
+        values = {}
+        for key, value in changes.items():
+            if key not in keys:
+                raise ConfigError(f"{self.path}: unknown key {section}.{key} (known in [{section}]: {', '.join(keys)})")
+            values[key] = value if value is None else _coerce(keys[key], value, f"{self.path}: {section}.{key}",
+                                                              Path(self.path).parent)
+        return dataclasses.replace(self, **{section: dataclasses.replace(getattr(self, section), **values)})
 
 
-def _coerce(kind: str, value: Any, where: str, base: Path):
+def _plain(v):
+    if isinstance(v, Path):
+        return str(v)
+    if isinstance(v, tuple):
+        return list(v)
+    return v
+
+
+def _section_keys(section: str, path) -> dict[str, dataclasses.Field]:
+    if section not in SECTIONS:
+        raise ConfigError(f"{path}: unknown section [{section}] (known: {', '.join(SECTIONS)})")
+    return {f.name: f for f in dataclasses.fields(SECTIONS[section])}
+
+
+def _number(value, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"{where} = {value!r}: expected a number")
+    if not math.isfinite(value):
+        raise ConfigError(f"{where} = {value!r}: expected a finite number")
+    return float(value)
+
+
+def _coerce(key: dataclasses.Field, value: Any, where: str, base: Path):
+    kind, choices = key.metadata["kind"], key.metadata["choices"]
     if kind == _PATH:
-        if not isinstance(value, str) or not value:
+        if not isinstance(value, str | Path) or not str(value):
             raise ConfigError(f"{where} = {value!r}: expected a file path (string, relative to the survey.toml)")
-        return (base / value).resolve()
-    if kind == _FLOAT:
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ConfigError(f"{where} = {value!r}: expected a number")
-        return float(value)
-    if kind == _STR:
+        out = (base / value).resolve()
+    elif kind == _FLOAT:
+        out = _number(value, where)
+    elif kind == _STR:
         if isinstance(value, dt.date):
-            return value.isoformat()
+            value = value.isoformat()
         if not isinstance(value, str):
             raise ConfigError(f"{where} = {value!r}: expected a string")
-        return value
-    if kind == _INT:
+        out = value
+    elif kind == _INT:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{where} = {value!r}: expected a whole number")
-        return value
-    if kind == "list of numbers":
+        out = value
+    elif kind == _NUMBERS:
         if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value):
             raise ConfigError(f"{where} = {value!r}: expected a list of numbers, e.g. [5000, 12500]")
-        return [float(v) for v in value]
-    if kind == "boolean":
+        out = [_number(v, where) for v in value]
+    elif kind == _BOOL:
         if not isinstance(value, bool):
             raise ConfigError(f"{where} = {value!r}: expected true or false")
-        return value
-    if kind == _VEC3:
-        if (not isinstance(value, list) or len(value) != 3
+        out = value
+    elif kind == _VEC3:
+        if (not isinstance(value, list | tuple) or len(value) != 3
                 or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value)):
             raise ConfigError(f"{where} = {value!r}: expected {kind} (x forward, y starboard, z down)")
-        vec = tuple(float(v) for v in value)
-        if max(abs(v) for v in vec) > 100:
+        out = tuple(_number(v, where) for v in value)
+        if max(abs(v) for v in out) > 100:
             raise ConfigError(f"{where} = {value!r}: offsets over 100 m — are they in centimetres or mm? "
                               "riverdepth expects metres")
-        return vec
-    raise AssertionError(kind)  # pragma: no cover - schema typo
+    else:  # pragma: no cover - schema typo
+        raise AssertionError(kind)
+    if choices and out not in choices:
+        raise ConfigError(f"{where} = {out!r}: expected one of {', '.join(choices)}")
+    return out
 
 
 def load_config(path) -> SurveyConfig:
@@ -124,62 +299,92 @@ def load_config(path) -> SurveyConfig:
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML ({exc})") from None
     base = path.resolve().parent
-    sections: dict[str, dict[str, Any]] = {}
     for name in raw:
-        if name not in SCHEMA:
-            raise ConfigError(f"{path}: unknown section [{name}] (known: {', '.join(SCHEMA)})")
+        _section_keys(name, path)
         if not isinstance(raw[name], dict):
             raise ConfigError(f"{path}: {name} must be a [section], not a value")
-    for section, keys in SCHEMA.items():
+    sections = {}
+    for section, cls in SECTIONS.items():
+        keys = _section_keys(section, path)
         given = raw.get(section, {})
         if section in _REQUIRED_SECTIONS and section not in raw:
-            raise ConfigError(f"{path}: missing section [{section}] (needs {', '.join(k for k, (_, d) in keys.items() if d is REQUIRED)})")
+            needs = ", ".join(k for k, f in keys.items() if f.default is REQUIRED)
+            raise ConfigError(f"{path}: missing section [{section}] (needs {needs})")
         for key in given:
             if key not in keys:
                 raise ConfigError(f"{path}: unknown key {section}.{key} (known in [{section}]: {', '.join(keys)})")
         values = {}
-        for key, (kind, default) in keys.items():
-            where = f"{path}: {section}.{key}"
+        for key, f in keys.items():
             if key in given:
-                values[key] = _coerce(kind, given[key], where, base)
-            elif default is REQUIRED:
-                raise ConfigError(f"{path}: missing key {section}.{key} ({kind})")
-            else:
-                values[key] = default
-            choices = _CHOICES.get((section, key))
-            if choices and values[key] not in choices:
-                raise ConfigError(f"{where} = {values[key]!r}: expected one of {', '.join(choices)}")
-        sections[section] = values
-    if sections["survey"]["date"] is not None:
+                values[key] = _coerce(f, given[key], f"{path}: {section}.{key}", base)
+            elif f.default is REQUIRED:
+                raise ConfigError(f"{path}: missing key {section}.{key} ({f.metadata['kind']})")
+        sections[section] = cls(**values)
+    cfg = SurveyConfig(path=path.resolve(), **sections)
+    _check(cfg, path)
+    return cfg
+
+
+def _check(cfg: SurveyConfig, path: Path) -> None:
+    """Rules between keys, and that every named input exists."""
+    if cfg.survey.date is not None:
         try:
-            dt.date.fromisoformat(sections["survey"]["date"])
+            dt.date.fromisoformat(cfg.survey.date)
         except ValueError:
-            raise ConfigError(f"{path}: survey.date = {sections['survey']['date']!r}: expected YYYY-MM-DD") from None
-    g = sections["gnss"]
-    if g["port_pos"] is None and g["nmea"] is None:
+            raise ConfigError(f"{path}: survey.date = {cfg.survey.date!r}: expected YYYY-MM-DD") from None
+    g = cfg.gnss
+    if g.port_pos is None and g.nmea is None:
         raise ConfigError(f"{path}: [gnss] needs port_pos (RTKLIB .pos) and/or nmea (a GGA log) for positions")
-    if g["starboard_pos"] is not None and sections["vessel"]["starboard_antenna"] is None:
+    if g.starboard_pos is not None and cfg.vessel.starboard_antenna is None:
         raise ConfigError(f"{path}: gnss.starboard_pos is given but vessel.starboard_antenna is not")
-    for key in ("max_gap_s",):
-        if g[key] <= 0:
-            raise ConfigError(f"{path}: gnss.{key} = {g[key]}: must be > 0 seconds")
-    if abs(sections["sounder"]["latency_s"]) > 10:
-        raise ConfigError(f"{path}: sounder.latency_s = {sections['sounder']['latency_s']}: over 10 s — is it in ms? expected seconds")
-    for section, keys in sections.items():
-        for key, value in keys.items():
-            if SCHEMA[section][key][0] == _PATH and value is not None and not value.exists():
-                raise InputFileError(f"{path}: {section}.{key}: {value} does not exist")
-    snd = sections["sounder"]
-    if snd["water_temperature_c"] is not None and snd["sound_speed_ms"] is not None:
-        raise ConfigError(f"{path}: give sounder.sound_speed_ms or sounder.water_temperature_c (+ salinity_psu), not both")
-    if (snd["sound_speed_ms"] is not None or snd["water_temperature_c"] is not None) and snd["nominal_sound_speed_ms"] is None:
+    if g.max_gap_s <= 0:
+        raise ConfigError(f"{path}: gnss.max_gap_s = {g.max_gap_s}: must be > 0 seconds")
+    if abs(cfg.sounder.latency_s) > 10:
+        raise ConfigError(f"{path}: sounder.latency_s = {cfg.sounder.latency_s}: over 10 s — is it in ms? "
+                          "expected seconds")
+    for section in SECTIONS:
+        for f in dataclasses.fields(SECTIONS[section]):
+            value = getattr(getattr(cfg, section), f.name)
+            if f.metadata["kind"] == _PATH and value is not None and not value.exists():
+                raise InputFileError(f"{path}: {section}.{f.name}: {value} does not exist")
+    snd = cfg.sounder
+    if snd.water_temperature_c is not None and snd.sound_speed_ms is not None:
+        raise ConfigError(f"{path}: give sounder.sound_speed_ms or sounder.water_temperature_c (+ salinity_psu), "
+                          "not both")
+    if (snd.sound_speed_ms is not None or snd.water_temperature_c is not None) and snd.nominal_sound_speed_ms is None:
         raise ConfigError(f"{path}: a sound-speed correction needs sounder.nominal_sound_speed_ms (the speed set in "
                           "the echo sounder, often 1500 m/s)")
-    t = sections["tide"]
-    if t["mode"] == "gnss" and t["separation_model"] is None:
+    if cfg.tide.mode == "gnss" and cfg.tide.separation_model is None:
         raise ConfigError(f"{path}: tide.mode = 'gnss' needs tide.separation_model (a cd_separation.csv written by "
                           "`riverdepth process` on an earlier day with tide tables)")
-    q = sections["qc"]
-    if not 0 <= q["min_depth_m"] < q["max_depth_m"]:
-        raise ConfigError(f"{path}: qc.min_depth_m/max_depth_m = {q['min_depth_m']}/{q['max_depth_m']}: need 0 ≤ min < max")
-    return SurveyConfig(path=path.resolve(), sections=sections)
+    q = cfg.qc
+    if not 0 <= q.min_depth_m < q.max_depth_m:
+        raise ConfigError(f"{path}: qc.min_depth_m/max_depth_m = {q.min_depth_m}/{q.max_depth_m}: need 0 ≤ min < max")
+
+
+def _shown_default(f: dataclasses.Field) -> str:
+    if f.metadata["shown"] is not None:
+        return f.metadata["shown"]
+    d = f.default
+    if d is REQUIRED:
+        return "required"
+    if d is None:
+        return "–"
+    if isinstance(d, bool):
+        return str(d).lower()
+    if isinstance(d, float):
+        return f"{d:g}"
+    return f"`{d}`"
+
+
+def markdown_table() -> str:
+    """The README's table of every survey.toml key, its meaning and default, from the schema."""
+    rows = ["| key | meaning | default |", "|---|---|---|"]
+    for section, cls in SECTIONS.items():
+        for f in dataclasses.fields(cls):
+            meaning = f.metadata["meaning"]
+            if f.metadata["choices"]:
+                meaning = meaning if all(f"`{c}`" in meaning for c in f.metadata["choices"]) else (
+                    f"{meaning} ({', '.join(f'`{c}`' for c in f.metadata['choices'])})")
+            rows.append(f"| `{section}.{f.name}` | {meaning} | {_shown_default(f)} |")
+    return "\n".join(rows)

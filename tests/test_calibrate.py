@@ -12,6 +12,8 @@ from riverdepth.config import load_config
 from riverdepth.errors import ConfigError
 from riverdepth.pipeline import process
 from riverdepth.sim import SimConfig, simulate_day
+from riverdepth.flags import REJECTING
+from riverdepth.position.dead_reckoning import dead_reckon
 
 T0 = np.datetime64("2026-03-14T00:00", "ns")
 # ~1.3 h near the mouth: waves (heave 0.15 m) and a sloping, duned bed; sounder latency 0.35 s
@@ -118,12 +120,12 @@ def test_latency_from_passes_synthetic():
 
 def _process_with_latency(folder, latency):
     cfg = load_config(folder / "survey.toml")
-    cfg["sounder"]["latency_s"] = latency
+    cfg = cfg.replace("sounder", latency_s=latency)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         r = process(cfg)
     s = r.soundings
-    usable = (s.qc_flags.to_numpy() & qc.REJECTING) == 0
+    usable = (s.qc_flags.to_numpy() & REJECTING) == 0
     return s, usable
 
 
@@ -162,9 +164,9 @@ def test_dead_reckoning_bridges_short_gaps_only():
     x, y = np.array([0.0, 2.0, 4.0, 20.0]), np.zeros(4)
     speed, course = np.full(4, 2.0), np.full(4, 90.0)
     q = _sec([-1.0, 1.0, 2.5, 4.0, 5.5, 10.0, 11.0])
-    xq, yq, ok = calibrate.dead_reckon(ts, x, y, speed, course, q, max_bridge_s=3.0)
+    xq, yq, ok = dead_reckon(ts, x, y, speed, course, q, max_bridge_s=3.0)
     assert ok.tolist() == [False, True, True, True, False, True, True]
     assert xq[ok] == pytest.approx([2.0, 5.0, 8.0, 20.0, 22.0])
     assert yq[ok] == pytest.approx(0.0, abs=1e-12) and np.isnan(xq[~ok]).all()
-    north = calibrate.dead_reckon(ts[:1], [0.0], [0.0], [1.5], [0.0], _sec([2.0]), 5.0)
+    north = dead_reckon(ts[:1], [0.0], [0.0], [1.5], [0.0], _sec([2.0]), 5.0)
     assert north[1][0] == pytest.approx(3.0) and north[0][0] == pytest.approx(0.0, abs=1e-12)

@@ -8,10 +8,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from riverdepth.config import SurveyConfig
+import dataclasses
+
+from riverdepth.centreline.survey import survey_centreline
+from riverdepth.config import CentrelineSettings
 from riverdepth.geodesy import Projector
 from riverdepth.io.tides import Gauge
-from riverdepth.pipeline import load_centreline
 
 CRS = "EPSG:32750"
 PROJ = Projector(CRS)
@@ -23,9 +25,11 @@ def config(tmp_path, reverse_file=False, **centreline):
     path = tmp_path / "cl.csv"
     lon, lat = (LON[::-1], LAT[::-1]) if reverse_file else (LON, LAT)
     path.write_text("lat,lon\n" + "".join(f"{b},{a}\n" for a, b in zip(lon, lat)))
-    c = {"file": path, "layer": None, "reverse": False, "fit_spacing_m": 50.0, "fit_smooth_m": 1000.0,
-         "mouth": None, "distance": "grid", "height_m": None, **centreline}
-    return SurveyConfig(path=tmp_path / "survey.toml", sections={"centreline": c})
+    return CentrelineSettings(file=path, **centreline)
+
+
+def load_centreline(settings, crs, epochs, gauges, projector):
+    return survey_centreline(settings, crs, epochs, gauges, projector, config_path="survey.toml")
 
 
 def epochs_along():
@@ -68,7 +72,7 @@ def test_mouth_orients_file_and_fitted_line(tmp_path):
     for file in (True, False):
         cfg = config(tmp_path, reverse_file=True, mouth=mouth)
         if not file:
-            cfg.sections["centreline"]["file"] = None
+            cfg = dataclasses.replace(cfg, file=None)
         line, source = load_centreline(cfg, CRS, epochs_along(), [], PROJ)
         assert "chainage 0 at centreline.mouth" in source
         assert np.hypot(line.x[0] - mx, line.y[0] - my) < 200.0  # a fit ends short of the U-turn
@@ -78,7 +82,7 @@ def test_fitted_line_turned_by_tide_and_ground_distance(tmp_path):
     """A line fitted to a day that starts at the head is turned mouth-first by the tide; ground distance is
     stated and longer than grid by 1/(k · R/(R+h)) (h = the epochs' median height)."""
     cfg = config(tmp_path, distance="ground")
-    cfg.sections["centreline"]["file"] = None
+    cfg = dataclasses.replace(cfg, file=None)
     line, source = load_centreline(cfg, CRS, epochs_along(), gauges(), PROJ)
     mx, my = PROJ.forward(LON[0], LAT[0])
     assert np.hypot(line.x[0] - mx, line.y[0] - my) < 200.0  # a fit ends short of the U-turn

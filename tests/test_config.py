@@ -34,10 +34,10 @@ def _write(folder, text):
 def test_minimal_config_loads_with_defaults(folder):
     """Defaults fill missing keys; paths resolve against the toml's folder."""
     cfg = load_config(_write(folder, BASE))
-    assert cfg["sounder"]["latency_s"] == 0.35
-    assert cfg["gnss"]["max_gap_s"] == 3.0
-    assert cfg["sounder"]["log"] == (folder / "sounder.log").resolve()
-    assert cfg["tide"]["beyond_gauges"] == "hold"
+    assert cfg.sounder.latency_s == 0.35
+    assert cfg.gnss.max_gap_s == 3.0
+    assert cfg.sounder.log == (folder / "sounder.log").resolve()
+    assert cfg.tide.beyond_gauges == "hold"
 
 
 @pytest.mark.parametrize("text, needle", [

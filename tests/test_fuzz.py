@@ -19,6 +19,7 @@ from riverdepth.soundings import qc
 from riverdepth.position import timebase
 from riverdepth.errors import RiverdepthError
 from riverdepth.io.tides import read_tide_tables
+from riverdepth.position.gnss import flags_at
 
 T0 = np.datetime64("2026-03-13T23:59:00", "ns")
 NAT = np.iinfo(np.int64).min
@@ -161,5 +162,5 @@ def test_filters_take_any_times_and_depths(offs, data):
     rate = qc.depth_rate(t, d, usable)
     assert rate.shape == t.shape and np.isnan(rate[np.isnat(t)]).all()
     idx, _ = timebase.sort_unique(t)
-    fl = qc.flags_at(t[idx], np.arange(idx.size), t)
+    fl = flags_at(t[idx], np.arange(idx.size), t)
     assert fl.shape == t.shape

@@ -36,7 +36,7 @@ def lines(arc, bed, *, offsets=(-60.0, 60.0), step=2.0, gap=None, noise=0.0, see
         x, y = arc.point_at(s, n)
         z = bed(s, n) + noise * rng.standard_normal(s.size)
         frames.append(pd.DataFrame({"x": x, "y": y, "depth_cd_m": z, "bed_elevation_m": 40.0 - z, "pass": p,
-                                    "qc_flags": 0, "tide_uncertainty_m": 0.0}))
+                                    "qc_flags": 0, "accepted": True, "tide_uncertainty_m": 0.0}))
     return pd.concat(frames, ignore_index=True)
 
 

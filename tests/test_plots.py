@@ -120,7 +120,7 @@ def test_bed_figures(tmp_path):
         s = np.arange(50.0, cl.length - 50, 2.0)
         x, y = cl.point_at(s, np.full(s.size, n0))
         frames.append(pd.DataFrame({"x": x, "y": y, "depth_cd_m": 6 + 0.01 * n0 + s / 2000, "bed_elevation_m": 40.0,
-                                    "pass": p, "qc_flags": 0, "chainage_m": s, "offset_m": n0}))
+                                    "pass": p, "qc_flags": 0, "accepted": True, "chainage_m": s, "offset_m": n0}))
     snd = pd.concat(frames, ignore_index=True)
     g = grid_soundings(snd, cl, "EPSG:32750")
     sec, prof = cross_section_lines(g, cl, [1000.0, 2000.0])

@@ -21,8 +21,8 @@ from riverdepth.cli import main
 from riverdepth.errors import OutputExistsError
 from riverdepth.io.gpkg import read_metadata, read_styles
 from riverdepth.pipeline import process
-from riverdepth.soundings.qc import REJECTING
-from riverdepth.products.writer import PRODUCTS, check_outputs, regrid, rereport, write_products
+from riverdepth.flags import rejecting_flags
+from riverdepth.products import PRODUCTS, check_outputs, regrid, rereport, write_products
 from riverdepth.sim import River, SimConfig, simulate_day
 from riverdepth.products.styles import style_names
 
@@ -117,7 +117,7 @@ def test_bed_surface_geotiff(day):
         transform = ds.transform
     assert (folder / "out" / "bed_surface.qml").read_text().startswith("<!DOCTYPE qgis")
     s = result.soundings
-    acc = s[((s.qc_flags.to_numpy() & int(REJECTING)) == 0) & np.isfinite(s.depth_cd_m)]
+    acc = s[((s.qc_flags.to_numpy() & rejecting_flags(ppk=True)) == 0) & np.isfinite(s.depth_cd_m)]
     col = np.floor((acc.x - transform.c) / transform.a).astype(int)
     row = np.floor((acc.y - transform.f) / transform.e).astype(int)
     med = acc.groupby([row, col]).depth_cd_m.median()

@@ -6,6 +6,8 @@ import pytest
 from riverdepth.position import motion
 from riverdepth.soundings import qc
 from riverdepth.soundings.qc import Flag
+from riverdepth.flags import REJECTING, flag_names
+from riverdepth.position.gnss import flags_at, gnss_quality
 
 T0 = np.datetime64("2026-03-14T00:00", "ns")
 
@@ -21,9 +23,9 @@ def test_flag_values_are_stable_and_new_bits_are_new():
     assert {f.name: int(f) for f in Flag if int(f) <= 256} == old
     new = [int(f) for f in Flag if int(f) > 256]
     assert sorted(new) == [512 * 2**k for k in range(len(new))]
-    assert Flag.SPIKE in qc.REJECTING and Flag.TILT in qc.REJECTING
-    assert not qc.REJECTING & (Flag.GNSS_FLOAT | Flag.TILT_CORRECTED | Flag.STEEP_SLOPE)
-    assert qc.flag_names([Flag.SPIKE | Flag.GNSS_FLOAT]).tolist() == ["SPIKE|GNSS_FLOAT"]
+    assert Flag.SPIKE in REJECTING and Flag.TILT in REJECTING
+    assert not REJECTING & (Flag.GNSS_FLOAT | Flag.TILT_CORRECTED | Flag.STEEP_SLOPE)
+    assert flag_names([Flag.SPIKE | Flag.GNSS_FLOAT]).tolist() == ["SPIKE|GNSS_FLOAT"]
 
 
 def test_spikes_single_bursts_and_deep_outliers_found():
@@ -78,24 +80,24 @@ def test_spikes_order_free_and_never_flags_unusable_or_untimed():
 
 def test_gnss_quality_codes_rtklib_and_gga():
     """RTKLIB Q and GGA quality map to float/DGPS/single; unknown codes count as single."""
-    f = qc.gnss_quality([1, 2, 3, 4, 5, 6, 0, 9])
+    f = gnss_quality([1, 2, 3, 4, 5, 6, 0, 9])
     assert f.tolist() == [0, Flag.GNSS_FLOAT, Flag.GNSS_DGPS, Flag.GNSS_DGPS, Flag.GNSS_SINGLE, Flag.GNSS_FLOAT,
                           Flag.GNSS_SINGLE, Flag.GNSS_SINGLE]
-    g = qc.gnss_quality([4, 5, 2, 9, 1, 3, 0, 6, -1], system="gga")
+    g = gnss_quality([4, 5, 2, 9, 1, 3, 0, 6, -1], system="gga")
     assert g.tolist() == [0, Flag.GNSS_FLOAT, Flag.GNSS_DGPS, Flag.GNSS_DGPS, Flag.GNSS_SINGLE, Flag.GNSS_SINGLE,
                           Flag.GNSS_SINGLE, Flag.GNSS_SINGLE, Flag.GNSS_SINGLE]
     with pytest.raises(ValueError, match="rtklib"):
-        qc.gnss_quality([1], system="ublox")
+        gnss_quality([1], system="ublox")
 
 
 def test_gnss_quality_precision_limits():
     """Few satellites, large sdu, large horizontal sd or HDOP set GNSS_STD; NaN and None limits never do."""
     q = np.ones(6, int)
-    f = qc.gnss_quality(q, ns=[12, 4, 12, 12, 12, np.nan], sdu=[0.02, 0.02, 0.2, 0.02, 0.02, np.nan],
+    f = gnss_quality(q, ns=[12, 4, 12, 12, 12, np.nan], sdu=[0.02, 0.02, 0.2, 0.02, 0.02, np.nan],
                         sdn=[0.01, 0.01, 0.01, 0.08, 0.01, np.nan], sde=[0.01, 0.01, 0.01, 0.08, 0.01, np.nan],
                         hdop=[1.0, 1.0, 1.0, 1.0, 6.0, np.nan])
     assert f.tolist() == [0, Flag.GNSS_STD, Flag.GNSS_STD, Flag.GNSS_STD, Flag.GNSS_STD, 0]
-    assert not qc.gnss_quality(q, ns=np.full(6, 3), min_sats=None).any()
+    assert not gnss_quality(q, ns=np.full(6, 3), min_sats=None).any()
 
 
 def test_flags_at_bracketing_epochs():
@@ -104,7 +106,7 @@ def test_flags_at_bracketing_epochs():
     fe = np.array([0, Flag.GNSS_FLOAT, 0, Flag.GNSS_SINGLE])
     tq = T0 + np.array([-500, 0, 500, 1000, 2000, 2500, 3000, 9000, 0], "timedelta64[ms]").astype("timedelta64[ns]")
     tq[-1] = np.datetime64("NaT")
-    out = qc.flags_at(te, fe, tq)
+    out = flags_at(te, fe, tq)
     assert out.tolist() == [0, 0, Flag.GNSS_FLOAT, Flag.GNSS_FLOAT, 0, Flag.GNSS_SINGLE, Flag.GNSS_SINGLE,
                             Flag.GNSS_SINGLE, 0]
 

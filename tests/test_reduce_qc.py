@@ -5,7 +5,10 @@ import pytest
 
 from riverdepth.soundings import qc
 from riverdepth.soundings.qc import Flag
-from riverdepth.soundings.reduce import reduce_soundings, transducer_draft
+from riverdepth.position.motion import transducer_draft
+from riverdepth.soundings.reduce import reduce_soundings
+from riverdepth.flags import flag_names
+from riverdepth.soundings.passes import split_passes
 
 
 def test_reduction_identities():
@@ -61,12 +64,12 @@ def test_split_passes_down_stop_turn_up():
     s = np.r_[down, stop, downtwo, turn, up]
     t = np.arange(s.size, dtype=float)
     moving = np.r_[np.ones(3000), np.zeros(600), np.ones(1500), np.ones(60), np.ones(4500)].astype(bool)
-    passes, directions = qc.split_passes(t, s, moving)
+    passes, directions = split_passes(t, s, moving)
     assert directions == {1: "downstream", 2: "upstream"}
     assert set(passes[:5100]) == {1} and set(passes[-4000:]) == {2}
 
 
 def test_flag_names_are_readable():
     """Combined flags read as NAME|NAME."""
-    names = qc.flag_names([0, Flag.NO_DEPTH | Flag.STOPPED])
+    names = flag_names([0, Flag.NO_DEPTH | Flag.STOPPED])
     assert names.tolist() == ["", "NO_DEPTH|STOPPED"]

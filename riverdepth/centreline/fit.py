@@ -38,10 +38,13 @@ import logging
 
 import numpy as np
 import shapely
+from scipy.signal import savgol_filter
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components, dijkstra
 
 from ..errors import CentrelineError
 
-__all__ = ["fit_tracks", "split_passes", "smooth_resample", "reverse_report"]
+__all__ = ["fit_tracks", "split_passes", "smooth_resample", "longest_path", "reverse_report"]
 
 log = logging.getLogger(__name__)
 
@@ -50,8 +53,6 @@ _MAX_ITER = 8
 
 def smooth_resample(px: np.ndarray, py: np.ndarray, step: float, smooth_m: float):
     """Resample an ordered point sequence every ``step`` m of arc length and smooth it (Savitzky–Golay)."""
-    from scipy.signal import savgol_filter
-
     keep = np.concatenate(([True], np.hypot(np.diff(px), np.diff(py)) > 0))
     px, py = px[keep], py[keep]
     s = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(px), np.diff(py)))))
@@ -141,11 +142,30 @@ def _turn_points(chain, off, pass_id, code, spacing: float, hyst: float) -> np.n
     return turn
 
 
-def _longest_path(px, py, code, cell: float):
-    """Centroids of the occupied cells along the longest shortest path of the track occupancy graph."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components, dijkstra
+def longest_path(graph, weights, nodes=None) -> tuple[np.ndarray, float]:
+    """Nodes of the longest shortest path through the largest component of ``graph``, and its length.
 
+    ``graph``: a symmetric sparse matrix of edge lengths. The largest component is the one with the largest
+    sum of ``weights`` (one per node, or one per entry of ``nodes``, the node each belongs to). Two Dijkstra
+    sweeps: from the component's first node to the node farthest from it (one end), then from there to the
+    node farthest from that (the other end); the path between them, from the first end to the second.
+    """
+    _, comp = connected_components(graph, directed=False)
+    owner = comp if nodes is None else comp[nodes]
+    big = np.argmax(np.bincount(owner, weights=weights, minlength=comp.max() + 1))
+    start = int(np.flatnonzero(comp == big)[0])
+    d = dijkstra(graph, indices=start)
+    end_a = int(np.argmax(np.where(np.isfinite(d), d, -1)))
+    d, pred = dijkstra(graph, indices=end_a, return_predecessors=True)
+    end_b = int(np.argmax(np.where(np.isfinite(d), d, -1)))
+    path = [end_b]
+    while path[-1] != end_a:  # per node of the path: a few thousand
+        path.append(int(pred[path[-1]]))
+    return np.asarray(path[::-1]), float(d[end_b])
+
+
+def _occupancy_path(px, py, code, cell: float):
+    """Centroids of the occupied cells along the longest shortest path of the track occupancy graph."""
     ix = np.floor((px - px.min()) / cell).astype(np.int64)
     iy = np.floor((py - py.min()) / cell).astype(np.int64)
     width = int(ix.max()) + 3
@@ -168,18 +188,8 @@ def _longest_path(px, py, code, cell: float):
     w = np.hypot(nx[a] - nx[b], ny[a] - ny[b]) + 1e-6 * cell
     g = coo_matrix((np.concatenate((w, w)), (np.concatenate((a, b)), np.concatenate((b, a)))),
                    shape=(ukey.size, ukey.size)).tocsr()
-    _, comp = connected_components(g, directed=False)
-    big = np.argmax(np.bincount(comp, weights=cnt))
-    start = int(np.flatnonzero(comp == big)[0])
-    d = dijkstra(g, indices=start)
-    end_a = int(np.argmax(np.where(np.isfinite(d), d, -1)))
-    d, pred = dijkstra(g, indices=end_a, return_predecessors=True)
-    end_b = int(np.argmax(np.where(np.isfinite(d), d, -1)))
-    path = [end_b]
-    while path[-1] != end_a:  # per cell of the path: a few thousand
-        path.append(int(pred[path[-1]]))
-    path = np.asarray(path[::-1])
-    return nx[path], ny[path], float(d[end_b])
+    path, length = longest_path(g, cnt)
+    return nx[path], ny[path], length
 
 
 def _group_mean(keys: np.ndarray, weights: np.ndarray, *values: np.ndarray):
@@ -248,7 +258,7 @@ def fit_tracks(cls, x, y, crs, *, spacing: float = 50.0, smooth_m: float = 1000.
 
 def _first_line(cls, px, py, code, crs, name, *, spacing, smooth_m, step, hyst):
     """The first line (module docstring, steps 1 and 2): the longest pass, oriented like the first long pass."""
-    gx, gy, span = _longest_path(px, py, code, 2.0 * spacing)
+    gx, gy, span = _occupancy_path(px, py, code, 2.0 * spacing)
     if span < 2 * spacing:
         raise CentrelineError(f"fit: the track spans only {span:.1f} m; need at least 2·spacing = {2 * spacing:g} m")
     # leave out the ends, where the path may hook into a U-turn (the centring below grows the line back)

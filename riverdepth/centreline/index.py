@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import os
 import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import shapely
@@ -236,8 +237,6 @@ class SegmentIndex:
             for a, qx, qy, credit in jobs:
                 out[a:a + qx.size] = self._nearest_chunk(qx, qy, credit)
             return out
-        from concurrent.futures import ThreadPoolExecutor
-
         with ThreadPoolExecutor(workers) as pool:
             futures = [(a, qx.size, pool.submit(self._nearest_chunk, qx, qy, credit)) for a, qx, qy, credit in jobs]
             for a, n, fut in futures:

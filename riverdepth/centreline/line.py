@@ -26,12 +26,18 @@ from pathlib import Path
 
 import numpy as np
 import shapely
-from pyproj import CRS, Transformer
+from pyproj import CRS
 
+from .. import geodesy
 from ..errors import CentrelineError
-from ..geodesy import Projector, resolve_crs
+from ..geodesy import WGS84, Projector, grid_scale_factor, resolve_crs, transform_xy
+from ..io.vectors import read_line
+from .fit import fit_tracks, reverse_report
+from .index import SegmentIndex
+from .skeleton import banks_centreline, polygon_centreline
+from .track import continuous_segments
 
-__all__ = ["Centreline", "DISTANCES", "parse_lat_lon"]
+__all__ = ["Centreline", "DISTANCES"]
 
 log = logging.getLogger(__name__)
 
@@ -142,18 +148,16 @@ class Centreline:
         Other keywords (``distance``, ``height_m``) go to the constructor.
         See :func:`riverdepth.io.vectors.read_line` for the errors raised.
         """
-        from ..io.vectors import read_line
-
         src = read_line(path, layer=layer)
         name = Path(path).stem if src.layer is None else src.layer
         x, y = src.x, src.y
         if crs is None or (isinstance(crs, str) and crs.lower() == "auto"):
-            lon, lat = Transformer.from_crs(src.crs, "EPSG:4326", always_xy=True).transform(x, y)
+            lon, lat = transform_xy(x, y, src.crs, WGS84)
             target = resolve_crs(crs, lon, lat, key=f"{src.source} crs")
         else:
             target = resolve_crs(crs, key=f"{src.source} crs")
         if not target.equals(src.crs):
-            x, y = Transformer.from_crs(src.crs, target, always_xy=True).transform(x, y)
+            x, y = transform_xy(x, y, src.crs, target)
         if reverse:
             x, y = np.asarray(x)[::-1], np.asarray(y)[::-1]
         try:
@@ -161,7 +165,8 @@ class Centreline:
         except CentrelineError as exc:
             raise CentrelineError(f"{src.source}: {exc}") from None
         if mouth is not None:
-            line = line.oriented(*Projector(target).forward(*parse_lat_lon(mouth, f"{src.source}: mouth")))
+            mouth_lon_lat = geodesy.parse_lat_lon(mouth, f"{src.source}: mouth", CentrelineError)
+            line = line.oriented(*Projector(target).forward(*mouth_lon_lat))
         return line
 
     @classmethod
@@ -178,8 +183,6 @@ class Centreline:
         described in :mod:`riverdepth.centreline.fit`; the line carries ``fit_report`` (per pass, how far
         its points are from the line). Other keywords (``distance``, ``height_m``) go to the constructor.
         """
-        from .fit import fit_tracks
-
         return fit_tracks(cls, x, y, crs, spacing=float(spacing), smooth_m=float(smooth_m),
                           tolerance=float(tolerance), track=track, vertex_spacing=float(vertex_spacing),
                           name=name, **kwargs)
@@ -192,8 +195,6 @@ class Centreline:
         ``mouth``: ``(x, y)`` in ``crs``; chainage 0 is at the end nearer it (default: the line's own
         direction, arbitrary). See :func:`riverdepth.centreline.skeleton.polygon_centreline`.
         """
-        from .skeleton import polygon_centreline
-
         x, y = polygon_centreline(polygon, spacing=spacing, smooth_m=smooth_m)
         line = cls(x, y, crs, name=name, **kwargs)
         return line if mouth is None else line.oriented(*mouth)
@@ -206,8 +207,6 @@ class Centreline:
         The banks may be drawn in either direction; chainage 0 is at the end where the first bank starts.
         See :func:`riverdepth.centreline.skeleton.banks_centreline`.
         """
-        from .skeleton import banks_centreline
-
         x, y = banks_centreline(left, right, spacing=spacing, smooth_m=smooth_m)
         return cls(x, y, crs, name=name, **kwargs)
 
@@ -224,8 +223,6 @@ class Centreline:
         """The same line run the other way (chainage measured from the other end; offsets change sign)."""
         line = self._like(self._x[::-1], self._y[::-1])
         if hasattr(self, "fit_report"):
-            from .fit import reverse_report
-
             line.fit_report = reverse_report(self.fit_report, self.length)
         return line
 
@@ -303,8 +300,6 @@ class Centreline:
     def index(self):
         """The :class:`~riverdepth.centreline.index.SegmentIndex` of the segments (built on first use)."""
         if self._index is None:
-            from .index import SegmentIndex
-
             self._index = SegmentIndex(self._x0, self._y0, self._dx, self._dy)
         return self._index
 
@@ -349,8 +344,6 @@ class Centreline:
             qx, qy = (px, py) if every else (px[ok], py[ok])
             seg = self.index.nearest(qx, qy)
             if time is not None or (track is not None and track is not False):
-                from .track import continuous_segments
-
                 seg = continuous_segments(self, qx, qy, seg, ok, shape, time=time, track=track,
                                           max_speed=float(max_speed), tolerance=float(tolerance))
             step = 1 << 16  # in blocks that stay in the CPU cache
@@ -525,28 +518,15 @@ def _clip_sections(geoms, polygon, cx, cy, ux, uy, gf):
 
 
 def parse_lat_lon(value, where: str) -> tuple[float, float]:
-    """``(lon, lat)`` degrees from a ``(lon, lat)`` pair or a ``"lat,lon"`` string (as people write it)."""
-    if isinstance(value, str):
-        try:
-            lat, lon = (float(v) for v in value.split(","))
-        except ValueError:
-            raise CentrelineError(f"{where} = {value!r}: expected 'lat,lon' in degrees, e.g. '-0.98,117.32'") from None
-    else:
-        lon, lat = (float(v) for v in value)
-    if not (-90 <= lat <= 90 and -180 <= lon <= 360):
-        raise CentrelineError(f"{where} = {value!r}: latitude {lat} / longitude {lon} out of range")
-    return lon, lat
+    """Thin alias of :func:`riverdepth.geodesy.parse_lat_lon` raising ``CentrelineError``, until its last
+    callers import that instead; not part of this module's API."""
+    return geodesy.parse_lat_lon(value, where, CentrelineError)
 
 
 def _ground_per_grid(x, y, crs: CRS, height_m: float) -> np.ndarray:
     """Ground metres per grid metre of each segment: 1 / (k · R/(R+h)), k by Simpson's rule along it."""
-    from pyproj import Proj
-
     xm, ym = 0.5 * (x[:-1] + x[1:]), 0.5 * (y[:-1] + y[1:])
-    proj = Proj(crs)
-    lon, lat = proj(np.concatenate((x, xm)), np.concatenate((y, ym)), inverse=True)
-    f = proj.get_factors(lon, lat)
-    k = np.sqrt(np.asarray(f.meridional_scale) * np.asarray(f.parallel_scale))  # exact for conformal CRSs
+    lat, k = grid_scale_factor(crs, np.concatenate((x, xm)), np.concatenate((y, ym)))
     ell = crs.ellipsoid
     a, e2 = ell.semi_major_metre, 1.0 - (ell.semi_minor_metre / ell.semi_major_metre) ** 2
     s2 = np.sin(np.radians(lat)) ** 2

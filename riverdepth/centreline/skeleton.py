@@ -23,8 +23,11 @@ from __future__ import annotations
 
 import numpy as np
 import shapely
+from scipy.sparse import coo_matrix
+from scipy.spatial import Voronoi
 
 from ..errors import CentrelineError
+from .fit import longest_path, smooth_resample
 
 __all__ = ["polygon_centreline", "banks_centreline"]
 
@@ -54,12 +57,6 @@ def polygon_centreline(polygon, *, spacing: float | None = None, smooth_m: float
     ``ends``: optional two points ``(x, y)`` where the river's ends are known (bank lines: the middles of
     the closing edges); the line then ends there, in that order, instead of being continued straight.
     """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components, dijkstra
-    from scipy.spatial import Voronoi
-
-    from .fit import smooth_resample
-
     poly = _as_polygon(polygon)
     width = 2.0 * poly.area / poly.length
     spacing = float(spacing) if spacing else width / 10.0
@@ -87,17 +84,8 @@ def polygon_centreline(polygon, *, spacing: float | None = None, smooth_m: float
     n = used.size
     g = coo_matrix((np.concatenate((w, w)), (np.concatenate((edges[:, 0], edges[:, 1])),
                                              np.concatenate((edges[:, 1], edges[:, 0])))), shape=(n, n)).tocsr()
-    _, comp = connected_components(g, directed=False)
-    big = np.argmax(np.bincount(comp[edges[:, 0]], weights=w, minlength=comp.max() + 1))
-    start = int(np.flatnonzero(comp == big)[0])
-    d = dijkstra(g, indices=start)
-    a = int(np.argmax(np.where(np.isfinite(d), d, -1)))
-    d, pred = dijkstra(g, indices=a, return_predecessors=True)
-    b = int(np.argmax(np.where(np.isfinite(d), d, -1)))
-    path = [b]
-    while path[-1] != a:  # per skeleton vertex on the path
-        path.append(int(pred[path[-1]]))
-    line = xy[np.asarray(path[::-1])]
+    path, _ = longest_path(g, w, edges[:, 0])  # the largest component by the length of its edges
+    line = xy[path]
     if ends is not None:
         e0, e1 = (np.asarray(e, float) for e in ends)
         if np.hypot(*(line[0] - e1)) + np.hypot(*(line[-1] - e0)) < np.hypot(*(line[0] - e0)) + np.hypot(*(line[-1] - e1)):

@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputFileError, InputFormatError
+from ..geodesy import WGS84, transform_xy
 
 __all__ = ["DiaBlock", "read_dia", "is_dia", "EXTREME_CODES"]
 
@@ -41,6 +42,7 @@ _TEXT_KIND = {"hoogwater": "HW", "laagwater": "LW", "laagwater 1": "LW1", "topag
               "laagwater 2": "LW2"}
 _UNITS = {"cm": 0.01, "mm": 0.001, "m": 1.0, "dm": 0.1}
 _MISSING = 999999999
+RD_NEW = "EPSG:28992"  # Amersfoort / RD New, the CRS of the station coordinates (cm) in [W3H] LOC
 _MISSING_QUALITY = 99
 
 
@@ -106,9 +108,8 @@ def _value(tok: str, where: str) -> tuple[float, int]:
 
 
 def _rd_to_wgs84(x_cm: float, y_cm: float) -> tuple[float, float]:
-    from pyproj import Transformer
-
-    lon, lat = Transformer.from_crs("EPSG:28992", "EPSG:4326", always_xy=True).transform(x_cm / 100.0, y_cm / 100.0)
+    """(lat, lon) WGS 84 degrees of a station's RD New (EPSG:28992) coordinates in centimetres."""
+    lon, lat = transform_xy(x_cm / 100.0, y_cm / 100.0, RD_NEW, WGS84)
     return float(lat), float(lon)
 
 

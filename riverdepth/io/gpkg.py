@@ -16,10 +16,12 @@ default styles in the ``layer_styles`` table, layer descriptions and provenance 
 from __future__ import annotations
 
 import datetime as _dt
+import json
 import shutil
 import sqlite3
 from pathlib import Path
 
+import geopandas as gpd
 import pandas as pd
 import pyogrio
 
@@ -65,8 +67,6 @@ _METADATA_DDL = (
 
 def _put_metadata(path: Path, doc: dict) -> None:
     """(Re)place riverdepth's dataset-level JSON document in the GeoPackage metadata extension."""
-    import json
-
     con = sqlite3.connect(path)
     try:
         for ddl in _METADATA_DDL:
@@ -93,8 +93,6 @@ def _put_metadata(path: Path, doc: dict) -> None:
 
 def read_metadata(path) -> dict:
     """riverdepth's provenance document of a GeoPackage ({} when it has none)."""
-    import json
-
     con = sqlite3.connect(f"file:{Path(path)}?mode=ro", uri=True)
     try:
         if not con.execute("SELECT 1 FROM sqlite_master WHERE name = 'gpkg_metadata'").fetchone():
@@ -152,8 +150,6 @@ def _put_styles(path: Path, styles: dict[str, str], geometry_layers: set[str], w
 
 
 def _geometry_layers(layers: dict) -> set[str]:
-    import geopandas as gpd
-
     return {name for name, f in layers.items() if isinstance(f, gpd.GeoDataFrame)}
 
 

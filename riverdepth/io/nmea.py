@@ -22,6 +22,7 @@ from functools import reduce
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from ..errors import ConfigError, InputFileError, InputFormatError
 
@@ -94,8 +95,6 @@ class _Table:
 
     def to_frame(self):
         """The arrays as a :class:`pandas.DataFrame`, one column per field."""
-        import pandas as pd
-
         return pd.DataFrame({f.name: getattr(self, f.name) for f in dc_fields(self)})  # type: ignore[arg-type]
 
 
@@ -300,8 +299,6 @@ class _Fields:
         self._df = self._read(dtype={0: str, **{k: str for k in str_fields if k < n_cols}})
 
     def _read(self, **kw):
-        import pandas as pd  # heavy: imported when a log is read, not with the package
-
         return pd.read_csv(io.StringIO(self._joined), header=None, names=list(range(self.n_cols)), sep=",",
                            quoting=csv.QUOTE_NONE, keep_default_na=False, na_values=[""],
                            skip_blank_lines=False, engine="c", **kw)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io as _io
 import logging
 import warnings
 from collections.abc import Iterable
@@ -9,9 +10,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from ..errors import InputFileError, InputFormatError
 from ..utc import seconds_since
+from .gpstime import gps_to_utc
 
 __all__ = ["write_pos", "read_pos", "PosSolution", "POS_QUALITY"]
 
@@ -146,8 +149,6 @@ class PosSolution:
 
     def to_frame(self):
         """The per-epoch arrays as a :class:`pandas.DataFrame`."""
-        import pandas as pd
-
         cols = ["time", "lat", "lon", "height", "q", "ns", "sdn", "sde", "sdu", "sdne", "sdeu", "sdun", "age",
                 "ratio", "line"]
         return pd.DataFrame({**{c: getattr(self, c) for c in cols}, **self.extra})
@@ -180,12 +181,6 @@ def read_pos(path) -> PosSolution:
     when the file cannot be read and :class:`InputFormatError` for xyz/enu output or a file with no
     RTKLIB records or header at all.
     """
-    import io as _io
-
-    import pandas as pd
-
-    from .gpstime import gps_to_utc
-
     path = Path(path)
     try:
         data = path.read_bytes()

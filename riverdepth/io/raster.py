@@ -3,7 +3,11 @@ GIS opens it quickly, band names and units, nodata set, and an optional QGIS sty
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import rasterio
+from rasterio.enums import Resampling
 
 from .atomic import atomic_path, atomic_write_text
 
@@ -23,9 +27,6 @@ def write_geotiff(path, bands: dict[str, np.ndarray], *, transform, crs, descrip
     predictor, internal overviews (averaged) down to about one tile. ``qml``: QGIS style text written next to
     the raster as ``<stem>.qml``, which QGIS loads as the layer's default style.
     """
-    import rasterio
-    from rasterio.enums import Resampling
-
     names = list(bands)
     arrays = [np.asarray(bands[k], dtype=np.float32) for k in names]
     shape = arrays[0].shape
@@ -62,6 +63,4 @@ def write_geotiff(path, bands: dict[str, np.ndarray], *, transform, crs, descrip
                     dst.build_overviews(factors, Resampling.average)
                     dst.update_tags(ns="rio_overview", resampling="average")
     if qml is not None:
-        from pathlib import Path
-
         atomic_write_text(Path(path).with_suffix(".qml"), qml)

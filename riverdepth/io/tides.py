@@ -53,6 +53,7 @@ import numpy as np
 
 from ..errors import InputFileError, InputFormatError, RiverdepthWarning
 from .atomic import atomic_write_text
+from .dia import is_dia, read_dia
 
 __all__ = ["Gauge", "TideSeries", "GaugeSpec", "KINDS", "METHODS", "read_tide_tables", "write_tide_tables",
            "read_gauge_index", "read_gauge_file", "file_content", "warn_datum_mismatch", "read_extremes_file", "read_series_file", "write_series_csv",
@@ -260,8 +261,6 @@ def _sort_series(t: np.ndarray, h: np.ndarray, path) -> tuple[np.ndarray, np.nda
 
 def file_content(path) -> str:
     """``"extremes"`` or ``"series"``: what a gauge file holds, from its header (CSV) or its blocks (DIA)."""
-    from .dia import is_dia, read_dia
-
     path = Path(path)
     if is_dia(path):
         return read_dia(path)[0].kind
@@ -275,8 +274,6 @@ def file_content(path) -> str:
 
 
 def _dia_block(path: Path, kind: str, gauge: str | None):
-    from .dia import read_dia
-
     blocks = [b for b in read_dia(path) if b.kind == kind]
     if not blocks:
         other = "a time series" if kind == "extremes" else "high/low waters"
@@ -298,8 +295,6 @@ def read_extremes_file(path, gauge: str | None = None, *, datum_shift_m: float =
     ``gauge`` selects rows of a multi-gauge CSV (``gauge`` column) or a DIA station; the returned Gauge's
     name is ``gauge`` or the file's station (or the file's stem), lat/lon NaN unless the file gives them.
     """
-    from .dia import is_dia
-
     path = Path(path)
     if is_dia(path):
         blocks = _dia_block(path, "extremes", gauge)
@@ -323,8 +318,6 @@ def read_extremes_file(path, gauge: str | None = None, *, datum_shift_m: float =
 
 def read_series_file(path, gauge: str | None = None, *, datum_shift_m: float = 0.0) -> TideSeries:
     """A water-level series from a CSV (``time_utc,level_m``) or a DIA series (UTC, metres; NaN = missing)."""
-    from .dia import is_dia
-
     path = Path(path)
     if is_dia(path):
         blocks = _dia_block(path, "series", gauge)

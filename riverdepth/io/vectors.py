@@ -14,8 +14,9 @@ or that branch, are an error rather than a guess.
 
 Tracks (:func:`read_track`): RTKLIB ``.pos``, NMEA logs (GGA/GLL fixes), CSV of lat/lon with an optional
 time column, or the points/lines of a GIS layer, each in file order. Point tables (:func:`read_points`):
-CSV with lat/lon or x/y columns. :func:`write_centreline` writes GeoPackage (layers ``centreline``,
-``stations``), GeoJSON or a CSV of vertices, atomically.
+CSV with lat/lon or x/y columns (their chainage: :func:`riverdepth.centreline.points.locate_points`).
+:func:`write_centreline` writes GeoPackage (layers ``centreline``, ``stations``), GeoJSON or a CSV of
+vertices, atomically.
 """
 
 from __future__ import annotations
@@ -25,14 +26,22 @@ import logging
 from dataclasses import dataclass
 from pathlib import Path
 
+import geopandas as gpd
 import numpy as np
+import pandas as pd
+import pyogrio
 import shapely
+from pyogrio.errors import DataLayerError, DataSourceError
 from pyproj import CRS
 
 from ..errors import CentrelineError, InputFileError, InputFormatError
+from ..geodesy import WGS84, Projector, transform_xy
+from .atomic import atomic_path, atomic_write_text
+from .nmea import read_nmea
+from .ppk import read_pos
 
 __all__ = ["VectorLine", "read_line", "LATLON_COLUMNS", "XY_COLUMNS", "TIME_COLUMNS", "Track", "read_track",
-           "PointTable", "read_points", "locate_points", "write_centreline"]
+           "PointTable", "read_points", "write_centreline"]
 
 log = logging.getLogger(__name__)
 
@@ -48,7 +57,6 @@ XY_COLUMNS: tuple[tuple[str, str], ...] = (("x", "y"), ("x_m", "y_m"), ("easting
 TIME_COLUMNS: tuple[str, ...] = ("time", "time_utc", "timestamp", "datetime", "utc")
 _CSV_SUFFIXES = (".csv", ".txt")
 _OGR_SUFFIXES = (".gpkg", ".geojson", ".json", ".shp", ".fgb", ".gml", ".kml")
-_WGS84 = CRS.from_epsg(4326)
 
 
 @dataclass(frozen=True)
@@ -115,7 +123,7 @@ def _read_csv(path: Path) -> VectorLine:
                 raise InputFormatError(f"{path}:{lineno}: {header[col]} = {text!r} is not a number "
                                        f"in [{lo:g}, {hi:g}] degrees")
             arr[k] = value
-    return VectorLine(x=lon, y=lat, crs=_WGS84, path=path)
+    return VectorLine(x=lon, y=lat, crs=WGS84, path=path)
 
 
 # --- GDAL vector formats -----------------------------------------------------------------------------------
@@ -125,9 +133,6 @@ def _is_line_type(geometry_type) -> bool:
 
 
 def _read_ogr(path: Path, layer: str | None) -> VectorLine:
-    import pyogrio
-    from pyogrio.errors import DataLayerError, DataSourceError
-
     try:
         layers = pyogrio.list_layers(path)
     except DataSourceError as exc:
@@ -232,8 +237,6 @@ def read_track(path) -> Track:
         raise InputFileError(f"{path}: no such track file (expected RTKLIB .pos, NMEA, CSV of lat/lon, GeoPackage)")
     suffix = path.suffix.lower()
     if suffix == ".pos":
-        from .ppk import read_pos
-
         sol = read_pos(path)
         return Track(np.asarray(sol.lon, float), np.asarray(sol.lat, float), np.asarray(sol.time, "datetime64[ns]"),
                      path, "RTKLIB .pos")
@@ -245,8 +248,6 @@ def read_track(path) -> Track:
         return Track(table.x, table.y, table.time, path, "CSV")
     if suffix in _OGR_SUFFIXES:
         return _read_ogr_track(path)
-    from .nmea import read_nmea
-
     fixes = read_nmea(path).fixes
     if len(fixes.lat) == 0:
         raise InputFormatError(f"{path}: no GGA/GLL position fixes; a track is an RTKLIB .pos, an NMEA log with "
@@ -256,10 +257,6 @@ def read_track(path) -> Track:
 
 
 def _read_ogr_track(path: Path) -> Track:
-    import pyogrio
-    from pyogrio.errors import DataLayerError, DataSourceError
-    from pyproj import Transformer
-
     try:
         meta, _, wkb, _ = pyogrio.raw.read(path, columns=[], force_2d=True)
     except (DataLayerError, DataSourceError) as exc:
@@ -270,8 +267,8 @@ def _read_ogr_track(path: Path) -> Track:
         raise InputFormatError(f"{path}: no points or lines in the first layer")
     if meta.get("crs") is None:
         raise InputFormatError(f"{path}: the layer has no CRS; save it with its CRS")
-    lon, lat = Transformer.from_crs(CRS.from_user_input(meta["crs"]), _WGS84, always_xy=True).transform(xy[:, 0], xy[:, 1])
-    return Track(np.asarray(lon), np.asarray(lat), np.full(xy.shape[0], np.datetime64("NaT"), "datetime64[ns]"),
+    lon, lat = transform_xy(xy[:, 0], xy[:, 1], meta["crs"], WGS84)
+    return Track(lon, lat, np.full(xy.shape[0], np.datetime64("NaT"), "datetime64[ns]"),
                  path, "GIS layer")
 
 
@@ -298,8 +295,6 @@ def read_points(path) -> PointTable:
     Lines starting with ``#`` are comments. A time column (:data:`TIME_COLUMNS`) is parsed as UTC when
     present. A non-numeric or out-of-range coordinate names its line.
     """
-    import pandas as pd
-
     path = Path(path)
     if not path.exists():
         raise InputFileError(f"{path}: no such points file")
@@ -353,35 +348,6 @@ def read_points(path) -> PointTable:
     return PointTable(frame, kind, columns, x, y, time, tcol, path)
 
 
-def locate_points(line, table: PointTable, *, xy_crs=None, track: bool = False, max_offset: float | None = None,
-                  **kwargs):
-    """``table.frame`` with ``chainage_m``, ``offset_m`` (mm, in ``line.distance`` metres) and ``beyond`` added.
-
-    Lat/lon points are projected to the line's CRS; x/y points are taken in ``xy_crs`` (default: the
-    line's CRS). With ``track``, the rows are one track: in time order when the table has a time column,
-    else in row order (see :meth:`Centreline.locate`; other keywords go there).
-    """
-    from pyproj import Transformer
-
-    from ..geodesy import Projector
-
-    if table.kind == "latlon":
-        x, y = Projector(line.crs).forward(table.x, table.y)
-    elif xy_crs is not None and not CRS.from_user_input(xy_crs).equals(line.crs):
-        x, y = Transformer.from_crs(CRS.from_user_input(xy_crs), line.crs, always_xy=True).transform(table.x, table.y)
-    else:
-        x, y = table.x, table.y
-    if track:
-        has_time = table.time_column is not None and not np.isnat(table.time).all()
-        kwargs = {**kwargs, **({"time": table.time} if has_time else {"track": True})}
-    chain, off, beyond = line.locate(np.asarray(x), np.asarray(y), max_offset=max_offset, **kwargs)
-    out = table.frame.copy()
-    out["chainage_m"] = np.round(chain, 3)
-    out["offset_m"] = np.round(off, 3)
-    out["beyond"] = beyond
-    return out
-
-
 # --- writing a centreline ----------------------------------------------------------------------------------------
 
 def write_centreline(path, line, *, stations: float | None = 1000.0, attributes: dict | None = None) -> Path:
@@ -392,12 +358,6 @@ def write_centreline(path, line, *, stations: float | None = 1000.0, attributes:
     ``.geojson``: the line only; ``.csv``: one vertex a row, ``latitude_deg,longitude_deg,chainage_m`` from the mouth (the
     format :func:`read_line` reads back).
     """
-    import geopandas as gpd
-    import pyogrio
-
-    from ..geodesy import Projector
-    from .atomic import atomic_path, atomic_write_text
-
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix in _CSV_SUFFIXES:
@@ -424,3 +384,13 @@ def write_centreline(path, line, *, stations: float | None = 1000.0, attributes:
         for name, frame in layers.items():
             pyogrio.write_dataframe(frame, tmp, layer=name, driver=drivers[suffix])
     return path
+
+
+def __getattr__(name):
+    # TEMPORARY alias: locate_points moved to riverdepth.centreline.points (io/ only reads and writes).
+    # Remove once cli.cmd_chainage and tests/test_centreline_io.py import it from there.
+    if name == "locate_points":
+        from ..centreline.points import locate_points
+
+        return locate_points
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,4 +1,5 @@
-"""Vessel motion: attitude from two antennas, lever arms rotated in 3-D, speed over ground, squat, heave.
+"""Vessel motion: attitude from two antennas, lever arms rotated in 3-D, speed over ground, squat, heave,
+the transducer's draft.
 
 Vessel frame: x forward, y starboard, z down. World frame: local east, north, up (grid E/N of the projected
 CRS and ellipsoidal height). Angles in degrees: heading ψ clockwise from grid north, pitch θ bow up positive,
@@ -12,7 +13,7 @@ import numpy as np
 
 __all__ = [
     "rotation_vessel_to_enu", "vessel_to_enu", "attitude_from_antennas", "heading_from_track",
-    "speed_over_ground", "squat", "heave_from_height",
+    "speed_over_ground", "squat", "heave_from_height", "transducer_draft",
 ]
 
 
@@ -92,3 +93,13 @@ def heave_from_height(t_s, height, *, window_s: float = 30.0) -> np.ndarray:
     out = np.full(height.shape, np.nan)
     out[good] = hg - (csum[hi] - csum[lo]) / (hi - lo)
     return out
+
+
+def transducer_draft(lever_up, heave, squat_m, waterline_z: float) -> np.ndarray:
+    """Depth (m, positive down) of the transducer below the mean water surface.
+
+    ``lever_up`` is the up component of the rotated reference-point → transducer lever arm (negative for a
+    transducer below the reference point). The static waterline lies ``waterline_z`` below the reference point
+    (z down); squat sinks the hull, raising the water on it; heave (up) lifts the transducer above its mean.
+    """
+    return -np.asarray(lever_up) - waterline_z + np.asarray(squat_m) - np.asarray(heave)

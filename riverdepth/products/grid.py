@@ -33,10 +33,9 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pandas as pd
 
-from ..soundings import qc
+from ..config import ProductsSettings
 from ..errors import ConfigError
-from ..soundings.qc import HEIGHT_REJECTING, REJECTING
-
+from ..flags import HEIGHT_REJECTING
 
 __all__ = ["GridParams", "BedGrid", "Variogram", "accepted_soundings", "decimate", "fit_variogram", "krige", "grid_soundings",
            "contour_lines", "coverage_polygons", "cross_section_lines", "sample_sections", "default_sections",
@@ -60,19 +59,19 @@ BANDS: dict[str, tuple[str, str]] = {
 
 @dataclass(frozen=True)
 class GridParams:
-    """Knobs of :func:`grid_soundings` (``[products]`` in survey.toml; README lists them)."""
+    """Knobs of :func:`grid_soundings`; those in ``[products]`` of survey.toml take its defaults."""
 
-    cell_m: float = 10.0
-    anisotropy: float = 3.0          # along : across ratio of the variogram distance
+    cell_m: float = ProductsSettings.cell_m
+    anisotropy: float = ProductsSettings.anisotropy    # along : across ratio of the variogram distance
     neighbours: int = 6              # nearest bins per pass
     max_neighbours: int = 24         # in all
-    corridor_across_m: float = 20.0
-    corridor_along_m: float = 200.0
+    corridor_across_m: float = ProductsSettings.corridor_across_m
+    corridor_along_m: float = ProductsSettings.corridor_along_m
     band_window_m: float = 100.0     # chainage window over which the outermost lines bound the band
     max_interp_m: float = 250.0      # no cell farther than this (anisotropic distance) from a sounding
     bin_m: float = 2.0
-    extent: str = "band"             # "band" or "corridor"
-    contour_interval_m: float = 1.0
+    extent: str = ProductsSettings.grid_extent   # "band" or "corridor"
+    contour_interval_m: float = ProductsSettings.contour_interval_m
 
     def __post_init__(self):
         positive = ("cell_m", "anisotropy", "corridor_across_m", "corridor_along_m", "band_window_m",
@@ -348,10 +347,12 @@ def _envelope_polygon(centreline, s, n, pad_along: float, pad_across: float, cel
 
 
 def accepted_soundings(soundings: pd.DataFrame) -> pd.DataFrame:
-    """Soundings usable for the surface: positioned, a finite depth below CD, no rejecting flag."""
-    f = soundings["qc_flags"].to_numpy().astype(np.int64)
-    accepted = soundings["accepted"].to_numpy(bool) if "accepted" in soundings else (f & int(REJECTING)) == 0
-    ok = accepted & np.isfinite(soundings["depth_cd_m"].to_numpy(float))
+    """Soundings usable for the surface: accepted by the pipeline (column ``accepted``, see
+    :func:`riverdepth.flags.rejecting_flags`), positioned, with a finite depth below CD."""
+    if "accepted" not in soundings:
+        raise ValueError("the soundings have no 'accepted' column; give the soundings of a processed survey "
+                         "(riverdepth.process(...).soundings or the soundings layer of survey.gpkg)")
+    ok = soundings["accepted"].to_numpy(bool) & np.isfinite(soundings["depth_cd_m"].to_numpy(float))
     ok &= np.isfinite(soundings["x"].to_numpy(float)) & np.isfinite(soundings["y"].to_numpy(float))
     return soundings[ok]
 

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..flags import Flag, rejecting_flags
 from ..io.atomic import atomic_write_text
-from ..soundings.qc import REJECTING, Flag
 
 __all__ = ["write_report", "render_report"]
 
@@ -51,7 +51,6 @@ _FLAG_MEANING = {
     "TIDE_HELD": "beyond the end gauges: nearest gauge held", "NO_TIDE": "no tide for this place and time",
     "NO_TIME": "no usable time",
 }
-_REJECTING = {f.name for f in Flag if f & REJECTING}
 
 _FIGURE_CAPTIONS = {
     "track_chart": "Track chart at true scale, coloured by time, over the centreline, km posts and gauges.",
@@ -172,10 +171,12 @@ def render_report(outdir, summary: dict) -> str:
 
     # --- counts and flags
     per_flag = pings.get("per_flag", {})
+    ppk = bool((((prov.get("config") or {}).get("gnss")) or {}).get("port_pos"))
+    excluded = {f.name for f in Flag if f & rejecting_flags(ppk)}
     meanings = s.get("flag_meanings", {})
     raised = {k: v for k, v in per_flag.items() if v}
     rows = [[_e(k), _e(meanings.get(k, "")), f"{v:,}", f"{v / total:.2%}" if total else "",
-             "excluded" if k in _REJECTING else "kept (qualifies)", _e(_FLAG_MEANING.get(k, "see README, Flags"))]
+             "excluded" if k in excluded else "kept (qualifies)", _e(_FLAG_MEANING.get(k, "see README, Flags"))]
             for k, v in raised.items()]
     quiet = [k for k, v in per_flag.items() if not v]
     rec = pings.get("reconciles")

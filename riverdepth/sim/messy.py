@@ -32,7 +32,7 @@ __all__ = [
 _SEC = np.timedelta64(1_000_000_000, "ns")
 _STREAMS = ("spikes", "float", "single", "quality", "duplicates", "garbage")
 
-#: What should catch each injected status (names of :class:`riverdepth.soundings.qc.Flag` members or a time check).
+#: What should catch each injected status (names of :class:`riverdepth.flags.Flag` members or a time check).
 STATUS_FLAGS = {
     "dropout": ["NO_DEPTH"],
     "second_echo": ["MULTIPLE_ECHO"],

@@ -8,9 +8,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..soundings import qc
 from ..errors import InputFormatError
-from ..soundings.qc import Flag
+from ..flags import Flag
 
 __all__ = ["compare_with_truth", "cross_section_agreement", "read_truth"]
 
@@ -33,8 +32,9 @@ def _stats(err) -> dict:
             "std_m": round(float(err.std()), 4), "max_abs_m": round(float(np.abs(err).max()), 4)}
 
 
-def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, rejecting: int = qc.REJECTING) -> dict:
-    """Accuracy of bed elevation, depth below CD, tide, chainage and QC against the truth."""
+def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, rejecting: int) -> dict:
+    """Accuracy of bed elevation, depth below CD, tide, chainage and QC against the truth, over the soundings
+    without a ``rejecting`` flag (:func:`riverdepth.flags.rejecting_flags`)."""
     truth, meta = read_truth(truth_dir)
     if len(truth) != len(sound):
         raise InputFormatError(f"{truth_dir}: truth has {len(truth)} pings, the sounder log {len(sound)}")

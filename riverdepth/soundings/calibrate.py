@@ -1,29 +1,36 @@
-"""Calibration of a survey day: sound speed, bar check, sounder latency from the data, dead reckoning.
+"""Calibration of a survey day: sound speed, bar check, sounder latency from the data.
 
 - :func:`sound_speed` — speed of sound in water from temperature, salinity and depth by a published
   equation: Coppens (1981, valid 0–35 °C, 0–45 ppt, 0–4000 m: fresh, brackish and sea water, the default
   for rivers) or Mackenzie (1981, 2–30 °C, 25–40 ppt, 0–8000 m: sea water).
 - :func:`correct_sound_speed` — a depth measured with the sounder's nominal sound speed, rescaled to the
   actual one; :func:`bar_check` — the scale and index offset fitted from a bar (or plate) lowered to known depths.
+- :func:`corrected_depth` — the sounder's depth with the configured sound speed and the beam tilt corrected.
 - :func:`estimate_latency` — the sounder time offset that best reconciles the data: the heave in the
   depth series against the GNSS height series (``"heave"``), or passes over the same ground in opposite
   directions on a sloping bed (``"passes"``); with a bootstrap over blocks for its uncertainty.
-- :func:`dead_reckon` — positions over short GNSS gaps from the last speed and course.
+  :func:`latency_check` reports it for a survey day.
 """
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ConfigError
+from ..config import QcSettings, SounderSettings
+from ..errors import ConfigError, RiverdepthError
+from ..flags import HEIGHT_REJECTING, Flag
 from ..position import motion, timebase
 from ..utc import seconds_since
+from .qc import tilt
+
+log = logging.getLogger(__name__)
 
 __all__ = [
-    "sound_speed", "correct_sound_speed", "bar_check", "BarCheck", "estimate_latency", "LatencyEstimate",
-    "dead_reckon", "SOUND_SPEED_VALIDITY",
+    "corrected_depth", "latency_check", "sound_speed", "correct_sound_speed", "bar_check", "BarCheck",
+    "estimate_latency", "LatencyEstimate", "SOUND_SPEED_VALIDITY",
 ]
 
 #: Validity ranges (temperature °C, salinity ppt, depth m) of the sound-speed equations, as published.
@@ -204,7 +211,7 @@ def estimate_latency(time, depth, height, *, usable=None, chainage=None, offset=
     white noise is quieter at half-sample shifts than at whole ones, which would ripple the scan). The
     minimum of the scan is refined by a parabola through its neighbours; its uncertainty is the standard
     deviation of the refined minimum over ``n_boot`` resamplings of the blocks with replacement. Exclude
-    spikes, echoes and soundings on doubtful GNSS heights (:data:`riverdepth.soundings.qc.HEIGHT_REJECTING`) with
+    spikes, echoes and soundings on doubtful GNSS heights (:data:`riverdepth.flags.HEIGHT_REJECTING`) with
     ``usable``, and estimate each stretch between logger clock jumps on its own. Waves make the heave
     criterion periodic in the offset: keep the scan within ± half the wave period of the answer.
     """
@@ -359,30 +366,37 @@ def _finish(scan, sums, counts, n_blocks, method, n_boot, seed) -> LatencyEstima
 # --------------------------------------------------------------------------- dead reckoning
 
 
-def dead_reckon(t_src, x, y, speed_ms, course_deg, t_query, max_bridge_s: float):
-    """Positions at ``t_query`` carried forward from the last source sample by its speed and course.
+def corrected_depth(snd: SounderSettings, q: QcSettings, pitch_deg: float, sound) -> tuple[np.ndarray, np.ndarray]:
+    """Depth below the transducer corrected for sound speed and beam tilt, and the tilt flags."""
+    depth = sound.depth_raw_m.to_numpy()
+    if snd.nominal_sound_speed_ms is not None:
+        actual = snd.sound_speed_ms
+        if actual is None and snd.water_temperature_c is not None:
+            actual = float(sound_speed(snd.water_temperature_c, snd.salinity_psu or 0.0))
+        if actual is not None:
+            depth = correct_sound_speed(depth, snd.nominal_sound_speed_ms, actual)
+    factor, tilt_flags = tilt(sound.roll_deg.to_numpy(), pitch_deg, snd.beam_half_angle_deg, q.max_tilt_deg)
+    return depth * factor, tilt_flags
 
-    For each query, the last source sample at or before it (``t_src`` sorted) with a finite position,
-    speed and course gives ``x + v·Δt·sin(course)``, ``y + v·Δt·cos(course)`` (course over ground,
-    clockwise from grid north; a heading only if there is no course — crab angle is then an error).
-    Returns ``(x, y, ok)``; ``ok`` is False (and x, y NaN) where Δt exceeds ``max_bridge_s``, before the
-    first sample, or for NaT queries. A query at a sample's own time gets that sample (Δt = 0).
+
+def latency_check(configured_s: float, sound, flags, rejecting: int) -> dict:
+    """Sounder latency as the data see it (heave in depths vs GNSS heights, or passes over slopes).
+
+    Reported, not applied: the configured ``sounder.latency_s`` stays in force; a clear disagreement is
+    logged as a warning with the value to configure.
     """
-    ts = np.asarray(t_src, "datetime64[ns]")
-    tq = np.asarray(t_query, "datetime64[ns]")
-    x, y, v, c = (np.asarray(a, float) for a in (x, y, speed_ms, course_deg))
-    good = np.isfinite(x) & np.isfinite(y) & np.isfinite(v) & np.isfinite(c) & ~np.isnat(ts)
-    xo, yo = np.full(tq.shape, np.nan), np.full(tq.shape, np.nan)
-    ok = np.zeros(tq.shape, bool)
-    if not good.any():
-        return xo, yo, ok
-    tg = ts[good].astype(np.int64)
-    k = np.searchsorted(tg, tq.astype(np.int64), "right") - 1
-    dt = np.where(k >= 0, (tq.astype(np.int64) - tg[np.maximum(k, 0)]) / 1e9, np.inf)
-    ok = (k >= 0) & ~np.isnat(tq) & (dt <= max_bridge_s)
-    kk = np.maximum(k, 0)
-    rad = np.radians(c[good][kk])
-    step = v[good][kk] * np.where(ok, dt, 0.0)
-    xo = np.where(ok, x[good][kk] + step * np.sin(rad), np.nan)
-    yo = np.where(ok, y[good][kk] + step * np.cos(rad), np.nan)
-    return xo, yo, ok
+    usable = (flags & (rejecting | HEIGHT_REJECTING | Flag.TIME_SUSPECT | Flag.STOPPED)) == 0
+    if usable.sum() < 1000:
+        return {"estimated": False, "reason": f"only {int(usable.sum())} usable soundings with good heights"}
+    try:
+        est = estimate_latency(sound.time.to_numpy(), sound.depth_m.to_numpy(), sound.transducer_height_m.to_numpy(),
+                               usable=usable, chainage=sound.chainage_m.to_numpy(), offset=sound.offset_m.to_numpy(),
+                               passes=sound["pass"].to_numpy())
+    except RiverdepthError as exc:
+        return {"estimated": False, "reason": str(exc)}
+    out = {"estimated": True, "configured_s": configured_s, "estimated_s": round(configured_s + est.offset_s, 4),
+           **est.as_dict()}
+    if abs(est.offset_s) > max(3 * est.uncertainty_s, 0.05) and not est.at_edge:
+        log.warning("the data suggest a sounder latency of %.3f ± %.3f s (configured %.3f s): check sounder.latency_s",
+                    configured_s + est.offset_s, est.uncertainty_s, configured_s)
+    return out

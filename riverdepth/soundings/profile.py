@@ -1,11 +1,12 @@
-"""Along-river summaries by chainage bin: depth profiles, CD height profiles, pass-to-pass agreement."""
+"""Along-river summaries by chainage bin and reach: depth profiles, CD height profiles, pass-to-pass agreement,
+the agreement of two reductions; and the rounding of the figures summary.json reports."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-__all__ = ["bin_by_chainage", "pass_agreement"]
+__all__ = ["bin_by_chainage", "pass_agreement", "compare_reductions", "finite_stat", "rounded"]
 
 
 def bin_by_chainage(chainage, value, group, bin_m: float, *, name: str = "value") -> pd.DataFrame:
@@ -42,3 +43,39 @@ def pass_agreement(binned: pd.DataFrame, value: str, group_a, group_b, report_m:
                      "std_m": float(d.std(ddof=1)) if d.size > 1 else 0.0, "max_abs_m": float(np.abs(d).max()),
                      "bins": int(d.size)})
     return pd.DataFrame(rows)
+
+
+def compare_reductions(tables, gnss, chainage, usable, reach_m: float = 5000.0) -> dict:
+    """Depth below CD by GNSS + separation model minus by tide tables (= tide_tables − tide_gnss).
+
+    ``tables`` and ``gnss`` are ``(level, uncertainty, flags)`` of the two tide sources. Reported overall and
+    per reach, with the share of soundings where the difference lies within the two methods' combined 1σ
+    and 2σ.
+    """
+    diff = tables[0] - gnss[0]
+    sigma = np.hypot(tables[1], gnss[1])
+    ok = usable & np.isfinite(diff)
+    if not ok.any():
+        return {}
+    d, sg, sc = diff[ok], sigma[ok], np.asarray(chainage)[ok]
+    reach = np.floor(sc / reach_m).astype(int)
+    per_reach = [{"from_km": r * reach_m / 1000, "to_km": (r + 1) * reach_m / 1000, "mean_m": rounded(d[reach == r].mean()),
+                  "std_m": rounded(d[reach == r].std()), "combined_sigma_m": rounded(np.nanmean(sg[reach == r]))}
+                 for r in np.unique(reach)]
+    return {"what": "depth_cd(gnss + separation model) − depth_cd(tide tables), m", "n": int(ok.sum()),
+            "mean_m": rounded(d.mean()), "std_m": rounded(d.std()), "rms_m": rounded(np.sqrt(np.mean(d ** 2))),
+            "combined_sigma_mean_m": rounded(np.nanmean(sg)),
+            "within_1_sigma": rounded(np.mean(np.abs(d) <= sg)), "within_2_sigma": rounded(np.mean(np.abs(d) <= 2 * sg)),
+            "per_reach": per_reach}
+
+
+def finite_stat(fn, values):
+    """``fn`` over the finite values, rounded; None when there are none."""
+    values = np.asarray(values, float)
+    values = values[np.isfinite(values)]
+    return rounded(fn(values)) if values.size else None
+
+
+def rounded(x, nd: int = 4):
+    """``x`` rounded to ``nd`` decimals as a float; None for None, NaN or inf."""
+    return None if x is None or not np.isfinite(x) else round(float(x), nd)

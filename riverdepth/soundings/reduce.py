@@ -6,26 +6,17 @@
     depth below CD       = depth below surface − tide            (tide = water level above CD)
     CD height            = water-surface height − tide           (ellipsoidal height of chart datum)
 
-The draft is the transducer's depth below the *mean* water surface: static waterline, lever arm rotated by
-the attitude, squat, and heave taken out. Depth below the surface needs no GNSS height, so a survey with
-only horizontal positions still reduces to chart datum with a tide; bed elevation and CD height need heights.
+The draft is the transducer's depth below the *mean* water surface
+(:func:`riverdepth.position.motion.transducer_draft`). Depth below the surface needs no GNSS height, so a
+survey with only horizontal positions still reduces to chart datum with a tide; bed elevation and CD height
+need heights.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["transducer_draft", "reduce_soundings"]
-
-
-def transducer_draft(lever_up, heave, squat_m, waterline_z: float) -> np.ndarray:
-    """Depth (m, positive down) of the transducer below the mean water surface.
-
-    ``lever_up`` is the up component of the rotated reference-point → transducer lever arm (negative for a
-    transducer below the reference point). The static waterline lies ``waterline_z`` below the reference point
-    (z down); squat sinks the hull, raising the water on it; heave (up) lifts the transducer above its mean.
-    """
-    return -np.asarray(lever_up) - waterline_z + np.asarray(squat_m) - np.asarray(heave)
+__all__ = ["reduce_soundings"]
 
 
 def reduce_soundings(depth_below_transducer, transducer_height, draft, tide) -> dict[str, np.ndarray]:

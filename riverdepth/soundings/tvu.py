@@ -28,8 +28,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..config import VesselSettings
+
 __all__ = ["IHO_ORDERS", "ORDER_NAMES", "K95", "allowed_tvu", "sounder_sigma", "estimate_tvu", "best_order",
-           "order_shares", "tide_sigma_from_pass_agreement", "gnss_sigma_at"]
+           "order_shares", "tide_sigma_from_pass_agreement",
+           "sounding_tvu", "tvu_components"]
 
 #: (a m, b) of each IHO S-44 (6th ed.) order, strictest first; 1b has the TVU of 1a.
 IHO_ORDERS: dict[str, tuple[float, float]] = {
@@ -126,30 +129,32 @@ def tide_sigma_from_pass_agreement(per_reach) -> float | None:
     return float(np.sqrt(ms.mean()) / np.sqrt(2.0))
 
 
-def gnss_sigma_at(cfg, times) -> np.ndarray | None:
-    """1-σ GNSS height uncertainty (``sdu``, m) at ``times`` from the survey's RTKLIB ``.pos`` files.
+def sounding_tvu(v: VesselSettings, depth_cd_m, gnss_sdu_m, tide_sigma_m, *, two_antennas: bool) -> np.ndarray:
+    """Estimated TVU (m, 95 %) of each sounding of a survey day from its parts (1σ each, in quadrature).
 
-    With two antennas their ``sdu`` are averaged (their errors are largely common, so averaging the
-    heights does not shrink them by √2). NaN where no solution lies within ``gnss.max_gap_s``; None when the
-    survey has no ``.pos`` file (NMEA GGA carries no height uncertainty).
+    Sounder 0.03 m ⊕ 0.1 % of depth; GNSS height ``sdu`` of the solutions (it moves the heave and, in GNSS
+    mode, the surface; unknown counts as 0); the tide's own uncertainty; heave residual
+    ``vessel.heave_sigma_m``; and roll: with two antennas the roll error σφ ≈ √2·sdu / baseline moves a
+    transducer ``y`` off the centre line by y·σφ.
     """
-    from ..position import timebase
-    from ..io.ppk import read_pos
+    sdu = np.asarray(gnss_sdu_m, float)
+    gnss = np.where(np.isfinite(sdu), sdu, 0.0)
+    roll = np.zeros(sdu.shape)
+    if two_antennas:
+        base = float(np.linalg.norm(np.subtract(v.starboard_antenna, v.port_antenna)))
+        lever_y = abs(v.transducer[1] - 0.5 * (v.starboard_antenna[1] + v.port_antenna[1]))
+        roll = lever_y * np.sqrt(2.0) * gnss / base
+    heave = np.full(sdu.shape, v.heave_sigma_m)
+    return estimate_tvu(depth_cd_m, gnss_sigma_m=gnss, tide_sigma_m=np.asarray(tide_sigma_m, float),
+                        other_sigma_m=(roll, heave))
 
-    g = cfg["gnss"]
-    series = []
-    for key in ("port_pos", "starboard_pos"):
-        if g.get(key) is None:
-            continue
-        sol = read_pos(g[key])
-        t = timebase.apply_latency(sol.time, g["latency_s"])
-        order, _ = timebase.sort_unique(t)
-        sdu, _ok = timebase.interp_at(np.asarray(t)[order], np.asarray(sol.sdu, float)[order],
-                                      np.asarray(times, "datetime64[ns]"), g["max_gap_s"])
-        series.append(sdu)
-    if not series:
-        return None
-    stack = np.vstack(series)
-    count = np.isfinite(stack).sum(axis=0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(count > 0, np.nansum(stack, axis=0) / count, np.nan)
+
+def tvu_components(v: VesselSettings, median_sdu_m, median_tide_sigma_m) -> dict:
+    """What :func:`sounding_tvu` combined, for summary.json and the report."""
+    return {
+        "source": "riverdepth.soundings.tvu.sounding_tvu (95 %: 1.96 × the 1σ parts in quadrature)",
+        "sounder": "0.03 m ⊕ 0.1 % of depth (1σ)",
+        "gnss": f"sdu of the GNSS solutions, median {median_sdu_m} m (1σ)",
+        "tide": f"tide uncertainty of the tide stage, median {median_tide_sigma_m} m (1σ)",
+        "roll": "transducer athwartship lever arm × √2·sdu / antenna baseline (1σ)",
+        "heave": f"vessel.heave_sigma_m = {v.heave_sigma_m} m (1σ)", "k": K95}

@@ -6,9 +6,11 @@ Between extremes (t_i, h_i) and (t_i+1, h_i+1)::
     H(t) = m + a·sin(2π(t − t0)/T),  t0 = (t_i + t_i+1)/2,  T = 2(t_i+1 − t_i),
     m = (h_i + h_i+1)/2,  a = (h_i+1 − h_i)/2
 
-The formula is written once, in :func:`_sine_halfwave`; the single-sequence and per-row searches below
-only decide which pair of extremes a query time falls between. Times are UTC ``datetime64[ns]`` (or
-plain float seconds, when both the queries and the extremes are floats); heights in metres.
+The formula is written once, in :func:`sine_halfwave` (the tables' curve in :mod:`riverdepth.tide.sources`
+and the baseline of the learned shapes in :mod:`riverdepth.tide.shape` call it too); the single-sequence
+and per-row searches below only decide which pair of extremes a query time falls between. Times are UTC
+``datetime64[ns]`` (or plain float seconds, when both the queries and the extremes are floats); heights
+in metres.
 """
 
 from __future__ import annotations
@@ -16,15 +18,16 @@ from __future__ import annotations
 import datetime as _dt
 
 import numpy as np
+import pandas as pd
 
 from ..errors import TideError
 from ..io.tides import parse_utc
 from ..utc import seconds_since
 
-__all__ = ["halfwave_level", "halfwave_level_rows"]
+__all__ = ["halfwave_level", "halfwave_level_rows", "sine_halfwave", "as_utc_ns"]
 
 
-def _sine_halfwave(t, t_i, h_i, t_j, h_j):
+def sine_halfwave(t, t_i, h_i, t_j, h_j):
     """The sine half-wave at times ``t`` between (t_i, h_i) and (t_j, h_j); float seconds, metres.
 
     All arguments broadcast against each other. This is the only implementation of the formula.
@@ -56,8 +59,6 @@ def as_utc_ns(x, *, what: str = "time") -> np.ndarray:
     if arr.dtype.kind in "biufc":
         raise TideError(f"{what}: got numbers ({arr.dtype}); expected datetime64, ISO 8601 strings such as "
                         "'2006-08-02T03:28:00Z' or datetime objects (UTC)")
-    import pandas as pd  # only for the uncommon object/string inputs
-
     try:
         idx = pd.to_datetime(arr.ravel(), utc=True)
     except (ValueError, TypeError) as exc:
@@ -72,7 +73,7 @@ def as_utc_ns(x, *, what: str = "time") -> np.ndarray:
 def _level_seq(t: np.ndarray, tx: np.ndarray, hx: np.ndarray) -> np.ndarray:
     """Half-wave level at float times ``t`` for one sorted extreme sequence; NaN outside [tx[0], tx[-1]]."""
     i = np.clip(np.searchsorted(tx, t, side="right") - 1, 0, tx.size - 2)
-    out = _sine_halfwave(t, tx[i], hx[i], tx[i + 1], hx[i + 1])
+    out = sine_halfwave(t, tx[i], hx[i], tx[i + 1], hx[i + 1])
     inside = (t >= tx[0]) & (t <= tx[-1])  # NaN times compare False
     return np.where(inside, out, np.nan)
 
@@ -90,7 +91,7 @@ def _level_rows(t: np.ndarray, tr: np.ndarray, hr: np.ndarray) -> tuple[np.ndarr
     t_j = np.take_along_axis(tr, jj + 1, 1)[:, 0]
     h_i = np.take_along_axis(hr, jj, 1)[:, 0]
     h_j = np.take_along_axis(hr, jj + 1, 1)[:, 0]
-    out = _sine_halfwave(t, t_i, h_i, t_j, h_j)
+    out = sine_halfwave(t, t_i, h_i, t_j, h_j)
     inside = (t >= tr[:, 0]) & (t <= tr[:, -1])
     return np.where(inside, out, np.nan), j
 

@@ -26,7 +26,7 @@ import numpy as np
 from ..errors import TideError
 from ..io.atomic import atomic_write_text
 from ..utc import to_ns, to_seconds
-from .sources import Events, GaugeSource, find_extremes, read_json_document
+from .sources import Events, GaugeSource, at_finite_times, find_extremes, read_json_document
 
 __all__ = ["HarmonicSource", "EQUILIBRIUM_INFERENCE"]
 
@@ -41,7 +41,7 @@ EQUILIBRIUM_INFERENCE = {"K2": ("S2", 0.2717), "P1": ("K1", 0.3309), "NU2": ("N2
 
 def _utide():
     try:
-        import utide
+        import utide  # heavy (slow to import): loaded only when a harmonic gauge is analysed or predicted
     except ImportError:  # pragma: no cover - utide is a dependency
         raise TideError("harmonic analysis needs the 'utide' package (pip install utide)") from None
     return utide
@@ -49,7 +49,7 @@ def _utide():
 
 def _solve(t_ns, h, lat, constit, infer):
     utide = _utide()
-    from utide.utilities import Bunch
+    from utide.utilities import Bunch  # utide: heavy, imported on use (see _utide)
 
     kw = dict(lat=lat, method="ols", conf_int="linear", trend=False, nodal=True, verbose=False)
     coef = utide.solve(t_ns, h, constit=constit, **kw)
@@ -78,7 +78,7 @@ def _to_jsonable(x):
 
 
 def _from_jsonable(x):
-    from utide.utilities import Bunch
+    from utide.utilities import Bunch  # utide: heavy, imported on use (see _utide)
 
     if isinstance(x, dict):
         if "__ndarray__" in x:
@@ -182,12 +182,10 @@ class HarmonicSource(GaugeSource):
             self._days[d] = h[k * off.size:(k + 1) * off.size]
 
     def _level_s(self, t):
-        t = np.asarray(t, float)
-        out = np.full(t.shape, np.nan)
-        ok = np.isfinite(t)
-        if not ok.any():
-            return out
-        tt = t[ok]
+        return at_finite_times(t, self._level_finite)
+
+    def _level_finite(self, tt):
+        """Level at finite times: cubic (4-point Lagrange) interpolation of the day grids."""
         day = np.floor(tt / _DAY).astype(np.int64)
         uniq, inv = np.unique(day, return_inverse=True)
         self._grid_days(uniq)
@@ -198,9 +196,7 @@ class HarmonicSource(GaugeSource):
         c = i0 + _PAD  # column of grid point i0
         w = (-f * (f - 1) * (f - 2) / 6, (f + 1) * (f - 1) * (f - 2) / 2, -(f + 1) * f * (f - 2) / 2,
              (f + 1) * f * (f - 1) / 6)
-        val = sum(wk * grid[inv, c + k - 1] for k, wk in enumerate(w))
-        out[ok] = val
-        return out
+        return sum(wk * grid[inv, c + k - 1] for k, wk in enumerate(w))
 
     def _events_s(self, t0, t1):
         a, b = self._events_window

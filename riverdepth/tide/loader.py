@@ -16,10 +16,13 @@ import logging
 import math
 from pathlib import Path
 
+from ..centreline.line import Centreline
 from ..errors import InputFormatError, TideError
+from ..geodesy import Projector
 from ..io.tides import (GaugeSpec, file_content, read_extremes_file, read_gauge_index, read_series_file,
     warn_datum_mismatch)
 from ..utc import to_seconds
+from .gauges import locate_gauge, place_gauges
 from .harmonic import HarmonicSource
 from .river import RiverTide
 from .secondary import SecondarySource
@@ -164,23 +167,19 @@ def read_gauge_sources(path) -> list[GaugeSource]:
 
 
 def _place(sources: list[GaugeSource], centreline, where: str) -> None:
-    from ..geodesy import Projector
-
-    proj = Projector(centreline.crs)
-    for s in sources:
-        if math.isfinite(s.chainage_m):
+    """Place the gauges without ``chainage_m`` on ``centreline`` (:func:`place_gauges`); refuse what it cannot."""
+    placed, _ = place_gauges(sources, centreline, max_beyond_m=MAX_GAUGE_OFFSET_M, max_offset_m=MAX_GAUGE_OFFSET_M,
+                             warn=False)
+    kept = {id(s) for s in placed}
+    for s in sources:  # the first gauge, in the file's order, that could not be placed
+        if id(s) in kept:
+            if not (math.isfinite(s.chainage_m) or (math.isfinite(s.latitude_deg) and math.isfinite(s.longitude_deg))):
+                raise TideError(f"{where}: gauge {s.name!r} has neither chainage_m nor a position to place it on "
+                                "the centreline")
             continue
-        if not (math.isfinite(s.latitude_deg) and math.isfinite(s.longitude_deg)):
-            raise TideError(f"{where}: gauge {s.name!r} has neither chainage_m nor a position to place it on the "
-                            "centreline")
-        x, y = proj.forward([s.longitude_deg], [s.latitude_deg])
-        ch, off, _ = centreline.locate(x, y, extend=True)
-        past = max(-ch[0], ch[0] - centreline.length, 0.0)
-        if past > MAX_GAUGE_OFFSET_M or abs(off[0]) > MAX_GAUGE_OFFSET_M:
-            raise TideError(f"{where}: gauge {s.name!r} lies {abs(off[0]):.0f} m from the centreline and "
-                            f"{past:.0f} m beyond its ends; give its chainage_m in gauges.csv")
-        s.chainage_m = float(ch[0])
-        s.extra["offset_m"] = float(off[0])
+        _, off, past = locate_gauge(s, centreline, Projector(centreline.crs))
+        raise TideError(f"{where}: gauge {s.name!r} lies {abs(off):.0f} m from the centreline and "
+                        f"{past:.0f} m beyond its ends; give its chainage_m in gauges.csv")
 
 
 def load_tide_source(path, *, centreline=None, beyond: str = "hold", **river_kw) -> RiverTide | GaugeSource:
@@ -196,8 +195,6 @@ def load_tide_source(path, *, centreline=None, beyond: str = "hold", **river_kw)
     sources = build_sources(read_gauge_index(path))
     cl_file = directory / CENTRELINE_FILE
     if centreline is None and cl_file.exists():
-        from ..centreline.line import Centreline
-
         centreline = Centreline.read(cl_file, "auto")
     if len(sources) > 1 and any(not math.isfinite(s.chainage_m) for s in sources):
         if centreline is None:

@@ -13,6 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import TideError
+from ..geodesy import Projector, parse_lat_lon
+from ..io.atomic import atomic_path
 from .halfwave import as_utc_ns
 from .river import RiverTide, TideFlag
 from .sources import GaugeSource
@@ -22,6 +24,9 @@ __all__ = ["Place", "resolve_place", "level_at", "series_between", "parse_step",
 _STEP_UNITS = {"s": 1, "sec": 1, "second": 1, "seconds": 1, "min": 60, "m": 60, "minute": 60, "minutes": 60,
                "h": 3600, "hour": 3600, "hours": 3600}
 MAX_ROWS = 5_000_000
+#: the messages of a bad ``--at`` (see :func:`riverdepth.geodesy.parse_lat_lon`)
+_AT_MESSAGES = {"bad_format": "{where} {value!r} is not LAT,LON in decimal degrees, e.g. --at=-0.5029,117.1544",
+                "out_of_range": "{where} {value!r}: latitude must be in [-90, 90] and longitude in [-180, 360]"}
 
 
 class Place:
@@ -48,18 +53,11 @@ def resolve_place(source, chainage_km=None, at=None, *, centreline=None) -> Plac
             raise TideError(f"--chainage-km {chainage_km!r} must be a finite number of km")
         return Place(float(chainage_km) * 1000.0, f"chainage {chainage_km:.3f} km")
     if at is not None:
-        m = re.fullmatch(r"\s*([-+]?\d+(?:\.\d*)?)\s*[, ]\s*([-+]?\d+(?:\.\d*)?)\s*", str(at))
-        if not m:
-            raise TideError(f"--at {at!r} is not LAT,LON in decimal degrees, e.g. --at=-0.5029,117.1544")
-        lat, lon = float(m.group(1)), float(m.group(2))
-        if not (-90 <= lat <= 90 and -180 <= lon <= 360):
-            raise TideError(f"--at {at!r}: latitude must be in [-90, 90] and longitude in [-180, 360]")
+        lon, lat = parse_lat_lon(str(at), "--at", TideError, **_AT_MESSAGES)
         line = centreline if centreline is not None else source.centreline
         if line is None:
             raise TideError(f"--at needs the river centreline: put a centreline.csv in the tide-table directory "
                             f"{source.origin or ''} or give --centreline FILE".replace("  ", " "))
-        from ..geodesy import Projector
-
         x, y = Projector(line.crs).forward([lon], [lat])
         s, n, beyond = line.locate(x, y)
         if beyond[0]:
@@ -144,7 +142,8 @@ def _day_of(source, date) -> np.datetime64:
 
 def plot_day(source, path, *, date=None, places: list[Place] | None = None, step_min: float = 5.0) -> Path:
     """Draw the level at each gauge (and at each place) over one UTC day; write ``path`` (PNG/PDF/SVG)."""
-    from ..io.atomic import atomic_path
+    # matplotlib (heavy) only to draw: _pyplot imports it with a non-interactive backend. products sits above
+    # tide, so this stays inside the function until plot_day moves to products
     from ..products.plots import _pyplot
 
     plt = _pyplot()
@@ -178,7 +177,7 @@ def plot_day(source, path, *, date=None, places: list[Place] | None = None, step
     ax.set_title(f"Tide {Path(title).name if title else ''}: curves at the gauges (dots: high/low waters)", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
-    import matplotlib.dates as mdates
+    import matplotlib.dates as mdates  # matplotlib: heavy, loaded only to draw (see above)
 
     ax.xaxis.set_major_formatter(mdates.DateFormatter("%H:%M"))
     path = Path(path)

@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from ..errors import TideError
-from .sources import DEFAULT_SIGMA_M, Events, GaugeSource, interval_index, is_high
+from .sources import DEFAULT_SIGMA_M, Events, GaugeSource, at_finite_times, interval_index, is_high
 
 __all__ = ["SecondarySource"]
 
@@ -100,23 +100,20 @@ class SecondarySource(GaugeSource):
         return math.hypot(self.reference.sigma_m, DEFAULT_SIGMA_M["secondary_extra"])
 
     def _level_s(self, t):
-        t = np.asarray(t, float)
-        out = np.full(t.shape, np.nan)
-        ok = np.isfinite(t)
-        if not ok.any():
-            return out
-        tt = t[ok]
+        return at_finite_times(t, self._level_finite)
+
+    def _level_finite(self, tt):
+        """Level at finite times: the reference's curve, mapped between the shifted extremes."""
         ref, sec = self._pair_windows(float(tt.min()), float(tt.max()))
         if sec.t.size < 2:
-            return out
+            return np.full(tt.shape, np.nan)
         i, inside = interval_index(tt, sec.t)
         tau = (tt - sec.t[i]) / (sec.t[i + 1] - sec.t[i])
         t_ref = ref.t[i] + tau * (ref.t[i + 1] - ref.t[i])
         h_ref = self.reference._level_s(t_ref)
         eta = (h_ref - ref.h[i]) / (ref.h[i + 1] - ref.h[i])
         val = sec.h[i] + eta * (sec.h[i + 1] - sec.h[i])
-        out[ok] = np.where(inside & ~sec.gap[i], val, np.nan)
-        return out
+        return np.where(inside & ~sec.gap[i], val, np.nan)
 
     def describe(self) -> str:
         c = self.corrections

@@ -6,8 +6,9 @@ that bound it, each rise and each fall is normalised to
 
     τ = (t − t_i) / (t_i+1 − t_i)  ∈ [0, 1],      η = (h − h_i) / (h_i+1 − h_i)  ∈ [0, 1]
 
-and its departure from the sine, δ(τ) = η − (1 − cos πτ)/2, is modelled as a sum of half-period sines
-(which vanish at both extremes, so the curve still passes through every table value)::
+and its departure from the sine half-wave (:func:`riverdepth.tide.halfwave.sine_halfwave`, which in these
+units is (1 − cos πτ)/2), δ(τ) = η − (1 − cos πτ)/2, is modelled as a sum of half-period sines (which
+vanish at both extremes, so the curve still passes through every table value)::
 
     δ(τ) = Σ_k=1..K  c_k · sin(kπτ),    c_k = Σ_p β_kp · x_p
 
@@ -40,6 +41,7 @@ import numpy as np
 from ..errors import InputFormatError, TideError
 from ..io.atomic import atomic_write_text
 from ..utc import to_seconds
+from .halfwave import sine_halfwave
 from .sources import Events, TableSource, find_extremes, interval_index, is_high, read_json_document
 
 __all__ = ["ShapeModel", "ShapeSource", "learn_shape", "table_events_over", "PHASES"]
@@ -95,6 +97,15 @@ def _features(ev: Events, mean_r: np.ndarray, mean_d: np.ndarray) -> np.ndarray:
             "range_change_before": before(r) - r, "range_change_after": after(r) - r,
             "duration_change_before": before(d) - d, "duration_change_after": after(d) - d}
     return np.column_stack([cols[k] for k in PREDICTORS])
+
+
+def _unit_sine(tau: np.ndarray) -> np.ndarray:
+    """The sine half-wave η(τ) = (1 − cos πτ)/2 from (0, 0) to (1, 1), in normalised time and height.
+
+    Normalised first (τ from the interval's start), so that the time of day in float seconds does not
+    round the phase.
+    """
+    return sine_halfwave(tau, 0.0, 0.0, 1.0, 1.0)
 
 
 def _basis(tau: np.ndarray, k: int = _K_MAX) -> np.ndarray:
@@ -166,7 +177,7 @@ class ShapeModel:
         ii = i[use]
         tau = (t_s[use] - events.t[ii]) / dur[ii]
         eta = (h[use] - events.h[ii]) / (events.h[ii + 1] - events.h[ii])
-        delta = eta - 0.5 * (1.0 - np.cos(np.pi * tau))
+        delta = eta - _unit_sine(tau)
         signed_range = events.h[ii + 1] - events.h[ii]
         x_cov = x[covered]
         x_lo = x_cov.min(axis=0) if x_cov.size else np.zeros(_P_MAX)
@@ -216,9 +227,12 @@ class ShapeModel:
 
     @staticmethod
     def curve(t: np.ndarray, t_i, h_i, t_j, h_j, coef: np.ndarray) -> np.ndarray:
-        """Level at t between (t_i, h_i) and (t_j, h_j) with shape coefficients ``coef`` (n, K)."""
+        """Level at t between (t_i, h_i) and (t_j, h_j) with shape coefficients ``coef`` (n, K).
+
+        The sine half-wave plus the learned departure δ(τ), in units of the range.
+        """
         tau = (t - t_i) / (t_j - t_i)
-        eta = 0.5 * (1.0 - np.cos(np.pi * tau)) + np.einsum("nk,nk->n", _basis(tau, coef.shape[1]), coef)
+        eta = _unit_sine(tau) + np.einsum("nk,nk->n", _basis(tau, coef.shape[1]), coef)
         return h_i + eta * (h_j - h_i)
 
     # ------------------------------------------------------------------ saving

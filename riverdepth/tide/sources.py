@@ -37,7 +37,7 @@ import numpy as np
 from ..errors import InputFileError, InputFormatError, RiverdepthWarning, TideError
 from ..io.tides import Gauge
 from ..utc import to_ns, to_seconds
-from .halfwave import _sine_halfwave, as_utc_ns
+from .halfwave import as_utc_ns, sine_halfwave
 
 __all__ = ["GaugeSource", "TableSource", "ConstantSource", "Events", "find_extremes",
            "HIGH_KINDS", "LOW_KINDS", "DEFAULT_SIGMA_M"]
@@ -277,6 +277,16 @@ def validate_extremes(name: str, source: str, t_ns, h, kinds, *, warn: bool = Tr
     return Events(t, h, k.astype("<U3"), gap)
 
 
+def at_finite_times(t, level_of) -> np.ndarray:
+    """``level_of(times)`` at the finite float-second times of ``t``, NaN at the others (a NaT query)."""
+    t = np.asarray(t, float)
+    out = np.full(t.shape, np.nan)
+    ok = np.isfinite(t)
+    if ok.any():
+        out[ok] = level_of(t[ok])
+    return out
+
+
 def interval_index(t: np.ndarray, tx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Index i of the interval [tx[i], tx[i+1]] holding each t (clipped) and whether t is inside [tx0, txN]."""
     i = np.clip(np.searchsorted(tx, t, side="right") - 1, 0, tx.size - 2)
@@ -321,7 +331,7 @@ class TableSource(GaugeSource):
     def _curve(self, t: np.ndarray, i: np.ndarray) -> np.ndarray:
         """Level at t inside interval i of the table (the sine half-wave; subclasses change the shape)."""
         ev = self.events
-        return _sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1])
+        return sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1])
 
     def _level_s(self, t):
         ev = self.events

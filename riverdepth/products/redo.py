@@ -1,0 +1,95 @@
+"""Redo products from an existing output folder (survey.gpkg + summary.json): ``riverdepth grid`` and
+``riverdepth report``."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyogrio
+
+from ..centreline.line import Centreline
+from ..config import ProductsSettings
+from ..errors import InputFileError, InputFormatError
+from ..io.atomic import atomic_write_text
+from ..io.gpkg import replace_layers
+from .figures import grid_figures
+from .files import PRODUCTS
+from .layers import LAYER_DESCRIPTIONS, layer_styles
+from .provenance import style_time
+from .report import write_report
+from .surface import bed_surface, tide_sigma_fallback, write_bed_surface
+
+__all__ = ["read_back", "regrid", "rereport"]
+
+
+def read_back(outdir: Path):
+    """Soundings, centreline, CRS and summary of an output folder."""
+    gpkg, summ = outdir / PRODUCTS["gpkg"], outdir / PRODUCTS["summary"]
+    for p in (gpkg, summ):
+        if not p.exists():
+            raise InputFileError(f"{p}: missing; run `riverdepth process SURVEY_TOML -o {outdir}` first")
+    summary = json.loads(summ.read_text(encoding="utf-8"))
+    snd = pyogrio.read_dataframe(gpkg, layer="soundings")
+    snd["x"], snd["y"] = snd.geometry.x.to_numpy(), snd.geometry.y.to_numpy()
+    cl_frame = pyogrio.read_dataframe(gpkg, layer="centreline")
+    line = cl_frame.geometry.iloc[0]
+    xy = np.asarray(line.coords)
+    centreline = Centreline(xy[:, 0], xy[:, 1], cl_frame.crs, name=str(cl_frame["name"].iloc[0]))
+    return pd.DataFrame(snd.drop(columns="geometry")), centreline, cl_frame.crs, summary
+
+
+def _settings(summary: dict, overrides: dict | None) -> ProductsSettings:
+    """The [products] settings the folder was made with (its provenance), with ``overrides`` applied."""
+    given = dict((summary.get("provenance", {}).get("config", {}) or {}).get("products") or {})
+    given.update({k: v for k, v in (overrides or {}).items() if v is not None})
+    known = {f.name for f in dataclasses.fields(ProductsSettings)}
+    return ProductsSettings(**{k: v for k, v in given.items() if k in known})
+
+
+def regrid(outdir, *, overrides: dict | None = None) -> dict:
+    """Redo the bed surface of an output folder: bed_surface.tif (+ .qml), the contours, coverage and
+    cross_sections layers of survey.gpkg, the grid figures and summary.json's ``grid`` entry.
+
+    ``overrides``: [products] settings to change (e.g. ``{"cell_m": 5}``). Returns the new grid summary.
+    Run :func:`rereport` afterwards to refresh report.html.
+    """
+    outdir = Path(outdir)
+    soundings, centreline, crs, summary = read_back(outdir)
+    settings = _settings(summary, overrides)
+    tide_sigma = (summary.get("grid") or {}).get("tide_sigma_fallback_m")
+    if tide_sigma is None:
+        tide_sigma = tide_sigma_fallback(summary)
+    t0 = time.perf_counter()
+    grid, layers, profiles = bed_surface(soundings, centreline, crs, settings, tide_sigma, summary)
+    if grid is None:
+        raise InputFormatError(f"{outdir / PRODUCTS['gpkg']}: {summary['grid']['error']}")
+    write_bed_surface(grid, outdir)
+    replace_layers(outdir / PRODUCTS["gpkg"], layers, styles=layer_styles(layers), descriptions=LAYER_DESCRIPTIONS,
+                   style_time=style_time(summary))
+    fig_dir = outdir / PRODUCTS["figures"]
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    figs: dict[str, Path] = {}
+    grid_figures(figs, fig_dir, grid, layers, profiles, soundings, centreline, crs, str(summary.get("survey", "")))
+    summary.setdefault("figures", {}).update({k: str(Path(v).relative_to(outdir)) for k, v in figs.items()})
+    summary.setdefault("timings_s", {})["products: regrid"] = round(time.perf_counter() - t0, 2)
+    if overrides:
+        summary["grid"]["overrides"] = {k: v for k, v in overrides.items() if v is not None}
+    atomic_write_text(outdir / PRODUCTS["summary"], json.dumps(summary, indent=2, default=str) + "\n")
+    return summary["grid"]
+
+
+def rereport(outdir) -> Path:
+    """Redo report.html of an output folder from its summary.json, figures and nearest_approach.csv."""
+    outdir = Path(outdir)
+    summ = outdir / PRODUCTS["summary"]
+    if not summ.exists():
+        raise InputFileError(f"{summ}: missing; run `riverdepth process SURVEY_TOML -o {outdir}` first")
+    summary = json.loads(summ.read_text(encoding="utf-8"))
+    path = outdir / PRODUCTS["report"]
+    write_report(outdir, summary, path)
+    return path
