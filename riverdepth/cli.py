@@ -13,14 +13,15 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .centreline.line import Centreline, parse_lat_lon
+from .centreline.line import Centreline
+from .centreline.points import locate_points
 from .config import CentrelineSettings, ProductsSettings
-from .errors import OutputExistsError, RiverdepthError
-from .geodesy import Projector, resolve_crs
+from .errors import CentrelineError, OutputExistsError, RiverdepthError
+from .geodesy import Projector, parse_lat_lon, resolve_crs
 from .io.atomic import atomic_write_text
 from .io.inspect import format_report, inspect_log
 from .io.tides import write_series_csv
-from .io.vectors import locate_points, read_points, read_track, write_centreline
+from .io.vectors import read_points, read_track, write_centreline
 from .pipeline import process
 from .products import check_outputs, regrid, rereport
 from .sim import SimConfig, simulate_day
@@ -218,7 +219,7 @@ def _line_options(q) -> None:
 
 def _oriented(line, args):
     if args.mouth:
-        return line.oriented(*Projector(line.crs).forward(*parse_lat_lon(args.mouth, "--mouth")))
+        return line.oriented(*Projector(line.crs).forward(*parse_lat_lon(args.mouth, "--mouth", CentrelineError)))
     return line.reversed() if args.reverse else line
 
 

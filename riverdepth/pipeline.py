@@ -38,6 +38,7 @@ from .soundings.tvu import best_order, sounding_tvu
 from .summary import survey_summary
 from .tide import GaugeSource, RiverTide, read_gauge_sources
 from .tide.at_boat import tide_at_boat
+from .tide.gauges import place_gauges
 from .tide.separation import SeparationModel, build_separation
 
 __all__ = ["process", "SurveyResult"]
@@ -138,7 +139,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     epochs["pass"], sound["pass"], sound["pass_name"], directions = assign_passes(epochs, sound, cfg.qc.stop_speed_ms)
 
     stage("tide")
-    gauges, gauges_left_out = place_gauges(all_gauges, centreline, projector, max_offset_m=cfg.qc.max_offset_m)
+    gauges, gauges_left_out = place_gauges(all_gauges, centreline, max_offset_m=cfg.qc.max_offset_m)
     if all_gauges and not gauges:
         raise TideError(f"{cfg.tide.tables}: no gauge lies on or near the centreline "
                         f"({'; '.join(g['name'] + ': ' + g['reason'] for g in gauges_left_out)})")
@@ -193,29 +194,3 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
             separation.write(Path(outdir) / "cd_separation.csv")
     stage.close()
     return result
-
-
-def place_gauges(gauges: list[GaugeSource], centreline: Centreline, projector: Projector, *,
-                 max_beyond_m: float = 2000.0, max_offset_m: float = 2000.0) -> tuple[list[GaugeSource], list[dict]]:
-    """Chainage of each gauge (from gauges.csv, else its position projected onto the centreline).
-
-    A gauge up to ``max_beyond_m`` past an end gets the chainage of the line extended straight; one farther
-    away cannot be placed and is left out (returned with the reason, and warned about).
-    """
-    placed, left_out = [], []
-    for g in gauges:
-        if not np.isfinite(g.chainage_m):
-            gx, gy = projector.forward([g.longitude_deg], [g.latitude_deg])
-            s, n, _ = centreline.locate(gx, gy, extend=True)
-            past = max(-s[0], s[0] - centreline.length, 0.0)
-            if past > max_beyond_m or abs(n[0]) > max_offset_m:
-                reason = (f"{past / 1000:.1f} km beyond the end of the centreline" if past > max_beyond_m
-                          else f"{abs(n[0]):.0f} m from the centreline")
-                log.warning("gauge %s (%s) not used: %s; give chainage_m in gauges.csv or a longer centreline",
-                            g.name, g.source, reason)
-                left_out.append({"name": g.name, "reason": reason})
-                continue
-            g.chainage_m, g.extra["offset_m"] = float(s[0]), float(n[0])
-        placed.append(g)
-    placed.sort(key=lambda g: g.chainage_m)
-    return placed, left_out

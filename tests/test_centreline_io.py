@@ -8,7 +8,8 @@ import pytest
 from riverdepth.centreline.line import Centreline
 from riverdepth.errors import InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
-from riverdepth.io.vectors import locate_points, read_points, read_track, write_centreline
+from riverdepth.centreline.points import locate_points
+from riverdepth.io.vectors import read_points, read_track, write_centreline
 
 CRS = "EPSG:32750"
 T0 = np.datetime64("2026-03-14T00:00:00", "ns")

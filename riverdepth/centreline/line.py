@@ -28,9 +28,8 @@ import numpy as np
 import shapely
 from pyproj import CRS
 
-from .. import geodesy
 from ..errors import CentrelineError
-from ..geodesy import WGS84, Projector, grid_scale_factor, resolve_crs, transform_xy
+from ..geodesy import WGS84, Projector, grid_scale_factor, parse_lat_lon, resolve_crs, transform_xy
 from ..io.vectors import read_line
 from .fit import fit_tracks, reverse_report
 from .index import SegmentIndex
@@ -165,7 +164,7 @@ class Centreline:
         except CentrelineError as exc:
             raise CentrelineError(f"{src.source}: {exc}") from None
         if mouth is not None:
-            mouth_lon_lat = geodesy.parse_lat_lon(mouth, f"{src.source}: mouth", CentrelineError)
+            mouth_lon_lat = parse_lat_lon(mouth, f"{src.source}: mouth", CentrelineError)
             line = line.oriented(*Projector(target).forward(*mouth_lon_lat))
         return line
 
@@ -515,12 +514,6 @@ def _clip_sections(geoms, polygon, cx, cy, ux, uy, gf):
         right[i], left[i] = -along.min() * gf[i], along.max() * gf[i]
         out[i] = seg
     return out, right, left
-
-
-def parse_lat_lon(value, where: str) -> tuple[float, float]:
-    """Thin alias of :func:`riverdepth.geodesy.parse_lat_lon` raising ``CentrelineError``, until its last
-    callers import that instead; not part of this module's API."""
-    return geodesy.parse_lat_lon(value, where, CentrelineError)
 
 
 def _ground_per_grid(x, y, crs: CRS, height_m: float) -> np.ndarray:

@@ -8,8 +8,8 @@ import numpy as np
 
 from ..config import CentrelineSettings
 from ..errors import CentrelineError
-from ..geodesy import Projector
-from .line import Centreline, parse_lat_lon
+from ..geodesy import Projector, parse_lat_lon
+from .line import Centreline
 from .orient import orient_by_tide
 
 __all__ = ["survey_centreline"]
@@ -32,7 +32,7 @@ def survey_centreline(c: CentrelineSettings, crs, epochs, gauges, projector: Pro
         kw["height_m"] = c.height_m if c.height_m is not None else float(np.nanmedian(epochs.height.to_numpy()))
     mouth = None
     if c.mouth is not None:
-        mouth = projector.forward(*parse_lat_lon(c.mouth, f"{config_path}: centreline.mouth"))
+        mouth = projector.forward(*parse_lat_lon(c.mouth, f"{config_path}: centreline.mouth", CentrelineError))
     if c.file is not None:
         line = Centreline.read(c.file, crs, layer=c.layer, reverse=c.reverse, **kw)
         source = str(c.file)

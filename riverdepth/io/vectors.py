@@ -384,13 +384,3 @@ def write_centreline(path, line, *, stations: float | None = 1000.0, attributes:
         for name, frame in layers.items():
             pyogrio.write_dataframe(frame, tmp, layer=name, driver=drivers[suffix])
     return path
-
-
-def __getattr__(name):
-    # TEMPORARY alias: locate_points moved to riverdepth.centreline.points (io/ only reads and writes).
-    # Remove once cli.cmd_chainage and tests/test_centreline_io.py import it from there.
-    if name == "locate_points":
-        from ..centreline.points import locate_points
-
-        return locate_points
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
