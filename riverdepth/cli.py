@@ -24,9 +24,10 @@ from .io.tides import write_series_csv
 from .io.vectors import read_points, read_track, write_centreline
 from .pipeline import process
 from .products import check_outputs, regrid, rereport
+from .products.plots import plot_tide_day
 from .sim import SimConfig, simulate_day
 from .tide import load_tide_source
-from .tide.query import level_at, parse_step, plot_day, resolve_place, series_between
+from .tide.query import level_at, parse_step, resolve_place, series_between
 
 log = logging.getLogger("riverdepth")
 
@@ -199,7 +200,7 @@ def cmd_tide_plot(args) -> int:
         places.append(resolve_place(src, None, args.at, centreline=line))
     if Path(args.output).exists() and not args.overwrite:
         raise OutputExistsError(f"{args.output}: exists; pass --overwrite to replace it")
-    path = plot_day(src, args.output, date=args.date, places=places)
+    path = plot_tide_day(src, args.output, date=args.date, places=places)
     if not args.quiet:
         print(f"wrote {path}")
     return 0

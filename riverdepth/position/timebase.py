@@ -7,6 +7,7 @@ NaN with ``ok = False`` so the caller can flag them.
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from ..utc import seconds_since
 
@@ -63,8 +64,6 @@ def interp_at(t_src, values, t_query, max_gap_s: float, *, method: str = "linear
 
 def _cubic_runs(ts, v, tq, j, ok, max_gap_s, out):
     """Replace ``out`` where ``ok`` by cubic splines fitted per run of finite samples without gaps."""
-    from scipy.interpolate import CubicSpline
-
     finite = np.all(np.isfinite(v), axis=1)
     breaks = np.flatnonzero((np.diff(ts) > max_gap_s) | ~finite[1:] | ~finite[:-1]) + 1
     starts, ends = np.r_[0, breaks], np.r_[breaks, ts.size]

@@ -28,14 +28,23 @@ The grid itself is regular in the survey's projected CRS (north up, cells snappe
 from __future__ import annotations
 
 import logging
+import time
 from dataclasses import asdict, dataclass, field
 
+import contourpy
+import geopandas as gpd
 import numpy as np
 import pandas as pd
+import shapely
+from affine import Affine
+from rasterio.features import geometry_mask, shapes
+from scipy.ndimage import maximum_filter1d, minimum_filter1d
+from scipy.spatial import cKDTree
 
 from ..config import ProductsSettings
 from ..errors import ConfigError
 from ..flags import HEIGHT_REJECTING
+from ..soundings.tvu import K95
 
 __all__ = ["GridParams", "BedGrid", "Variogram", "accepted_soundings", "decimate", "fit_variogram", "krige", "grid_soundings",
            "contour_lines", "coverage_polygons", "cross_section_lines", "sample_sections", "default_sections",
@@ -228,8 +237,6 @@ def krige(points, values, groups, query, variogram: Variogram, *, neighbours: in
     a query with no neighbour within ``radius`` gets NaN. Coordinates are whatever metric the variogram
     expects (scaled channel coordinates, or plain x, y for isotropic kriging).
     """
-    from scipy.spatial import cKDTree
-
     points = np.asarray(points, float)
     query = np.asarray(query, float)
     values = np.asarray(values, float)
@@ -294,8 +301,6 @@ def _envelope(s, n, bin_along: float, pad_along: float, pad_across: float):
 
     Returns bin-edge chainages and the low/high offsets per bin (NaN where the bin is empty).
     """
-    from scipy.ndimage import maximum_filter1d, minimum_filter1d
-
     s0 = np.floor((np.nanmin(s) - pad_along) / bin_along) * bin_along
     nb = int(np.ceil((np.nanmax(s) + pad_along - s0) / bin_along)) + 1
     b = np.clip(((s - s0) / bin_along).astype(np.int64), 0, nb - 1)
@@ -321,8 +326,6 @@ def _band(s, n, cs, cn, window: float, bin_along: float = 10.0) -> np.ndarray:
 
 def _envelope_polygon(centreline, s, n, pad_along: float, pad_across: float, cell: float):
     """The (s, n) envelope of the points (see :func:`_envelope`) as a polygon in x, y, widened by a cell."""
-    import shapely
-
     bin_along = max(cell, 25.0)
     edges, lo, hi = _envelope(s, n, bin_along, pad_along, pad_across + cell)
     ok = np.isfinite(lo)
@@ -370,11 +373,6 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
 
     Raises :class:`ValueError` when no sounding is usable.
     """
-    import time
-
-    from affine import Affine
-    from scipy.spatial import cKDTree
-
     if coords not in ("channel", "xy"):
         raise ValueError(f"coords = {coords!r}; expected 'channel' or 'xy'")
     t0 = time.perf_counter()
@@ -400,7 +398,6 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
     ps, pn = pts.s.to_numpy(), pts.n.to_numpy()
 
     # regular grid over the envelope of the soundings
-    from rasterio.features import geometry_mask
 
     cell = float(p.cell_m)
     pad_along, pad_across = p.corridor_along_m, p.corridor_across_m
@@ -452,7 +449,6 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
     if redo.size and bed_ok.sum() >= 3:  # a neighbour without a bed elevation (no GNSS height): krige it apart
         est[redo, 1] = krige(P[bed_ok], vals[bed_ok, 1], groups[bed_ok], Q[redo], vario, **kw)[0]
     sys2 = np.einsum("ck,ck->c", w, np.nan_to_num(pts.sys_sigma.to_numpy()[idx]) ** 2)
-    from ..soundings.tvu import K95
 
     unc = K95 * np.sqrt(var + np.maximum(sys2, 0.0))
     dist, _ = cKDTree(np.column_stack([pts.x, pts.y])).query(np.column_stack([cx[sel], cy[sel]]))
@@ -494,10 +490,6 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
 
 def contour_lines(grid: BedGrid, interval: float | None = None):
     """Depth contours (below CD) of the grid every ``interval`` m as a GeoDataFrame (``depth_m``, ``length_m``)."""
-    import contourpy
-    import geopandas as gpd
-    import shapely
-
     interval = float(interval or grid.params.contour_interval_m)
     z = grid.bands["depth_cd_m"].astype(float)
     xs, ys = grid.xy()
@@ -518,10 +510,6 @@ def contour_lines(grid: BedGrid, interval: float | None = None):
 
 def coverage_polygons(grid: BedGrid):
     """Polygons of the surveyed corridor and of the interpolated band (``kind``, ``area_m2``)."""
-    import geopandas as gpd
-    import shapely
-    from rasterio.features import shapes
-
     cov = np.nan_to_num(grid.bands["coverage"]).astype(np.uint8)
     parts: dict[int, list] = {COVERAGE_SURVEYED: [], COVERAGE_INTERPOLATED: []}
     for geom, value in shapes(cov, mask=cov > 0, transform=grid.transform):
@@ -566,9 +554,6 @@ def cross_section_lines(grid: BedGrid, centreline, chainages, *, step: float | N
     offsets at that chainage; profiles hold ``chainage_m, offset_m, x, y, depth_cd_m, uncertainty_m,
     bed_elevation_m, coverage`` every ``step`` m (default half a cell).
     """
-    import geopandas as gpd
-    import shapely
-
     step = float(step or grid.params.cell_m / 2)
     rows, profs = [], []
     s_all, n_all = grid.chainage_m, grid.offset_m

@@ -1,4 +1,7 @@
-"""Figures of a survey day (matplotlib, imported lazily, Agg backend: works without a display).
+"""Figures of a survey day (matplotlib, Agg backend: works without a display).
+
+matplotlib is imported inside the drawing functions, never at ``import riverdepth``: it is the heaviest
+import of all and picks a backend, which a notebook should choose for itself before the first figure.
 
 Maps are drawn at true scale (equal axes in the projected CRS) with a scale bar and a grid-north arrow;
 times are UTC; depths below chart datum point down. Depth colours are the classes of
@@ -8,31 +11,37 @@ returns nothing; inputs are plain arrays and DataFrames so a notebook can call t
 
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
+from scipy.ndimage import maximum_filter1d, minimum_filter1d, uniform_filter
 
+from ..errors import TideError
+from ..io.atomic import atomic_path
+from ..tide import GaugeSource, RiverTide
+from ..tide.query import day_of
 from ..utc import seconds_since
 from .styles import DEPTH_BOUNDS, DEPTH_COLOURS, PASS_COLOURS
 
 __all__ = ["plot_profile", "plot_cd_height", "plot_track_chart", "plot_speed_heading", "plot_velocity_vectors",
            "plot_water_level", "plot_gauge_tides", "plot_cross_sections", "plot_bed_map", "plot_bed_strip",
-           "velocity_vectors"]
+           "velocity_vectors", "plot_tide_day"]
 
 _DPI = 130
 
 
 def _pyplot():
-    import matplotlib
+    import matplotlib  # matplotlib on first drawing (module docstring)
 
     matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # matplotlib on first drawing (module docstring)
 
     return plt
 
 
 def _save(fig, path) -> None:
-    from ..io.atomic import atomic_path
-
     plt = _pyplot()
     with atomic_path(path, suffix=".png") as tmp:
         fig.savefig(tmp, dpi=_DPI, format="png")
@@ -45,7 +54,7 @@ def _pass_colour(i: int) -> str:
 
 def _depth_cmap():
     """Colour map and norm of the depth classes: 0–20 m inside, drying heights and > 20 m as extensions."""
-    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.colors import BoundaryNorm, ListedColormap  # matplotlib on first drawing (module docstring)
 
     cmap = ListedColormap(DEPTH_COLOURS[1:-1], name="riverdepth_depth").with_extremes(
         under=DEPTH_COLOURS[0], over=DEPTH_COLOURS[-1], bad="none")
@@ -71,7 +80,7 @@ def _break_gaps(x, *ys, step: float):
 
 
 def _time_axis(ax, label: str = "time (UTC)") -> None:
-    import matplotlib.dates as mdates
+    import matplotlib.dates as mdates  # matplotlib on first drawing (module docstring)
 
     ax.xaxis.set_major_locator(mdates.AutoDateLocator(minticks=5, maxticks=12))
     ax.xaxis.set_major_formatter(mdates.DateFormatter("%H:%M"))
@@ -99,7 +108,7 @@ def _day_label(t) -> str:
 
 
 def _km_axes(ax, crs_name: str = "") -> None:
-    from matplotlib.ticker import FuncFormatter
+    from matplotlib.ticker import FuncFormatter  # matplotlib on first drawing (module docstring)
 
     fmt = FuncFormatter(lambda v, _: f"{v / 1000:,.0f}" if abs(v / 1000 - round(v / 1000)) < 1e-9 else f"{v / 1000:,.1f}")
     ax.xaxis.set_major_formatter(fmt)
@@ -119,7 +128,7 @@ def _nice_length(span: float) -> float:
 
 def _scale_bar(ax, *, loc=(0.04, 0.05)) -> None:
     """Alternating black/white scale bar in data units (metres) at axes fraction ``loc``."""
-    from matplotlib.patches import Rectangle
+    from matplotlib.patches import Rectangle  # matplotlib on first drawing (module docstring)
 
     x0, x1 = ax.get_xlim()
     y0, y1 = ax.get_ylim()
@@ -306,8 +315,8 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     and landmarks; an arrow per pass shows its direction, stops of 2 min or more are marked; scale bar and
     grid-north arrow."""
     plt = _pyplot()
-    import matplotlib.dates as mdates
-    from matplotlib.collections import LineCollection
+    import matplotlib.dates as mdates  # matplotlib on first drawing (module docstring)
+    from matplotlib.collections import LineCollection  # matplotlib on first drawing (module docstring)
 
     e = epochs[np.isfinite(epochs.x) & np.isfinite(epochs.y)]
     t = _utc(e.time)
@@ -475,7 +484,6 @@ def _relief_reach(grid, length_m: float = 4000.0) -> tuple[float, float]:
     np.maximum.at(hi, k, z)
     np.minimum.at(lo, k, z)
     w = max(1, int(length_m / b))
-    from scipy.ndimage import maximum_filter1d, minimum_filter1d
 
     relief = maximum_filter1d(hi, w, origin=-(w // 2)) - minimum_filter1d(lo, w, origin=-(w // 2))
     relief[~np.isfinite(relief)] = -1
@@ -536,7 +544,7 @@ def plot_bed_map(grid, path, *, soundings=None, contours=None, sections=None, ch
     _scale_bar(ax)
     _north_arrow(ax, convergence_deg)
     _depth_colorbar(fig, im, ax, fraction=0.03, pad=0.01)
-    from matplotlib.patches import Patch
+    from matplotlib.patches import Patch  # matplotlib on first drawing (module docstring)
 
     handles, labels = ax.get_legend_handles_labels()
     handles.append(Patch(facecolor=DEPTH_COLOURS[6], alpha=0.6, edgecolor="none"))
@@ -550,8 +558,6 @@ def plot_bed_map(grid, path, *, soundings=None, contours=None, sections=None, ch
 
 def _sn_image(grid, ds: float, dn: float):
     """The gridded depth and coverage resampled onto a regular (chainage, offset) lattice."""
-    from scipy.ndimage import uniform_filter
-
     on = np.isfinite(grid.bands["depth_cd_m"]) & np.isfinite(grid.chainage_m)
     s, n = grid.chainage_m[on], grid.offset_m[on]
     z, cov = grid.bands["depth_cd_m"][on].astype(float), grid.bands["coverage"][on].astype(float)
@@ -605,7 +611,7 @@ def plot_bed_strip(grid, path, *, rows: int | None = None, title: str = "") -> N
     axes[0, 0].text(0.995, 1.02, f"offset exaggerated ×{ex:.0f}", transform=axes[0, 0].transAxes, ha="right",
                     fontsize=7.5, color="0.3")
     axes[-1, 0].set_xlabel("chainage from the mouth (km); offset + = left of the centreline facing upstream")
-    import matplotlib.cm as mcm
+    import matplotlib.cm as mcm  # matplotlib on first drawing (module docstring)
 
     sm = mcm.ScalarMappable(norm=norm, cmap=cmap)
     fig.suptitle(title or f"Bed surface in channel coordinates ({cell:g} m cells; faded: interpolated between "
@@ -817,3 +823,47 @@ def plot_cross_sections(profiles, path, *, soundings=None, title: str = "") -> N
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8, markerscale=2,
                frameon=False)
     _save(fig, path)
+
+
+def plot_tide_day(source, path, *, date=None, places=None, step_min: float = 5.0) -> Path:
+    """Draw the level at each gauge of a tide source (and at each :class:`riverdepth.tide.query.Place`) over one
+    UTC day; write ``path`` (PNG/PDF/SVG). For ``riverdepth tide plot``."""
+    plt = _pyplot()
+    day = day_of(source, date)
+    t = day.astype("datetime64[ns]") + np.arange(0, 24 * 60 + 1, step_min).astype("timedelta64[m]")
+    gauges = [source] if isinstance(source, GaugeSource) else list(source.sources)
+    chain = [math.nan] if isinstance(source, GaugeSource) else list(source.chainages_m)
+    fig, ax = plt.subplots(figsize=(11, 5.5), constrained_layout=True)
+    x = t.astype("datetime64[m]").astype(object)
+    for g, c in zip(gauges, chain):
+        lev = g.level(t)
+        label = f"{g.name} ({g.method}" + (f", {c / 1000:.1f} km" if math.isfinite(c) else "") + ")"
+        line, = ax.plot(x, lev, lw=1.4, label=label)
+        if g.method != "constant":
+            try:
+                te, he, ke = g.extremes(t[0], t[-1])
+            except TideError:
+                te = np.zeros(0, "datetime64[ns]")
+            if te.size:
+                ax.plot(te.astype("datetime64[m]").astype(object), he, "o", ms=4, color=line.get_color())
+    for p in places or []:
+        if isinstance(source, RiverTide):
+            r = source.level(p.chainage_m, t)
+            line, = ax.plot(x, r.level_m, "k--", lw=1.6, label=f"at {p.text}")
+            ax.fill_between(x, r.level_m - r.uncertainty_m, r.level_m + r.uncertainty_m, color="k", alpha=0.12,
+                            lw=0, label="±1 σ")
+    datum = gauges[0].datum or "datum"
+    ax.set_xlabel(f"{np.datetime_as_string(day)} (UTC)")
+    ax.set_ylabel(f"level (m above {datum})")
+    title = getattr(source, "origin", "") or getattr(source, "source", "")
+    ax.set_title(f"Tide {Path(title).name if title else ''}: curves at the gauges (dots: high/low waters)", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    import matplotlib.dates as mdates  # matplotlib on first drawing (module docstring)
+
+    ax.xaxis.set_major_formatter(mdates.DateFormatter("%H:%M"))
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".").lower() or "png")
+    plt.close(fig)
+    return path

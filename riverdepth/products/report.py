@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..flags import Flag, rejecting_flags
 from ..io.atomic import atomic_write_text
+from ..soundings.tvu import tide_sigma_from_pass_agreement
 
 __all__ = ["write_report", "render_report"]
 
@@ -266,8 +267,6 @@ def render_report(outdir, summary: dict) -> str:
     comp = "".join(f"<li>{labels[k]}: {_e(tvu[k])}</li>" for k in labels if k in tvu)
     check = ""
     if ag.get("per_5km"):
-        from ..soundings.tvu import tide_sigma_from_pass_agreement
-
         implied = tide_sigma_from_pass_agreement(ag["per_5km"])
         check = (f"<p>Check: the CD-height disagreement between the passes implies a tide uncertainty of about "
                  f"<b>{implied:.3f} m</b> (1σ, RMS/√2 of the per-5-km differences); compare it with the tide "

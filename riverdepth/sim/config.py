@@ -8,6 +8,7 @@ demo day: a 55 km tidal river near lon 117.3 E, lat 0.9 S, surveyed for about 9.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -217,9 +218,7 @@ class SimConfig:
         bad = sorted(set(changes) - known)
         if bad:
             raise ConfigError(f"SimConfig has no knob(s) {', '.join(bad)}")
-        from dataclasses import replace
-
-        return replace(self, **changes)
+        return dataclasses.replace(self, **changes)
 
 
 #: The knobs :meth:`SimConfig.messy` turns on.

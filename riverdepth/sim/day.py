@@ -11,7 +11,6 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.signal import lfilter
 
 from ..io.atomic import atomic_path, atomic_write_text
 from ..io.ppk import write_pos
@@ -19,6 +18,7 @@ from ..io.tides import Gauge, write_tide_tables
 from .boat import Track, outage_span, simulate_track, vessel_to_enu
 from .config import SimConfig
 from . import messy
+from .noise import ar1, bursts
 from .formats import nav_lines, pings_csv_text, sounder_lines, survey_toml_text, write_bytes, write_lines
 from .river import River
 
@@ -38,40 +38,6 @@ class SimResult:
     stats: dict
     config: SimConfig
     track: Track
-
-
-def _ar1(rng, n: int, tau_s: float, sigma: float, dt: float = 1.0):
-    """Stationary AR(1) (first-order Gauss-Markov) series, correlation time ``tau_s``, std ``sigma``."""
-    if n == 0:
-        return np.zeros(0)
-    rho = np.exp(-dt / tau_s)
-    e = rng.standard_normal(n) * sigma * np.sqrt(1.0 - rho * rho)
-    e[0] = rng.standard_normal() * sigma
-    return lfilter([1.0], [1.0, -rho], e)
-
-
-def _bursts(rng, eligible: np.ndarray, fraction: float, lengths: tuple[int, int]):
-    """Mark bursts of consecutive eligible samples covering about ``fraction`` of them.
-
-    Returns (mask over all samples, burst id per sample or −1).
-    """
-    idx = np.flatnonzero(eligible)
-    mask, ids = np.zeros(eligible.size, bool), np.full(eligible.size, -1)
-    lo, hi = lengths
-    nb = min(rng.poisson(fraction * idx.size / (0.5 * (lo + hi)) if idx.size else 0), idx.size)
-    if nb == 0:
-        return mask, ids
-    starts = np.sort(rng.choice(idx.size, nb, replace=False))
-    ends = np.minimum(starts + rng.integers(lo, hi + 1, nb), idx.size)
-    mark = np.zeros(idx.size + 1, int)
-    np.add.at(mark, starts, 1)
-    np.add.at(mark, ends, -1)
-    inside = np.cumsum(mark)[:-1] > 0
-    first = np.zeros(idx.size, int)
-    first[starts] = 1
-    mask[idx[inside]] = True
-    ids[idx[inside]] = (np.cumsum(first) - 1)[inside]
-    return mask, ids
 
 
 def _iso_ms(t) -> str:
@@ -159,11 +125,11 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     d_true = zt - bed
 
     depth = d_true + rng_sounder.normal(0.0, c.sounder_noise_m, n_ping)
-    drop, drop_id = _bursts(rng_sounder, np.ones(n_ping, bool), c.dropout_fraction, c.dropout_burst)
+    drop, drop_id = bursts(rng_sounder, np.ones(n_ping, bool), c.dropout_fraction, c.dropout_burst)
     zero_bursts = rng_sounder.random(int(drop_id.max()) + 1 if drop.any() else 0) < c.zero_dropout_fraction
     zero = drop & zero_bursts[np.maximum(drop_id, 0)] if drop.any() else np.zeros(n_ping, bool)
     rough = (st < c.rough_end_km * 1000.0) & ~drop
-    echo, _ = _bursts(rng_sounder, rough, c.second_echo_fraction, c.second_echo_burst)
+    echo, _ = bursts(rng_sounder, rough, c.second_echo_fraction, c.second_echo_burst)
     depth = np.where(echo, 2.0 * d_true + rng_sounder.normal(0.0, c.second_echo_noise_m, n_ping), depth)
     spike = np.zeros(n_ping, bool)
     if c.spike_fraction:
@@ -198,7 +164,7 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     errors = messy.gnss_errors(rng_messy, ne, flt, single, c) if flt.any() or single.any() else None
     proj = river.projector
     sig_h, sig_v, fc = c.gnss_sigma_h_m, c.gnss_sigma_v_m, c.gnss_common_fraction
-    common = [_ar1(rng_gnss, ne, c.gnss_common_tau_s, np.sqrt(fc) * s) for s in (sig_h, sig_h, sig_v)]
+    common = [ar1(rng_gnss, ne, c.gnss_common_tau_s, np.sqrt(fc) * s) for s in (sig_h, sig_h, sig_v)]
     antennas = {}
     for key, name, off in (("port_pos", "gnss_port.pos", c.port_antenna), ("stbd_pos", "gnss_stbd.pos", c.starboard_antenna)):
         ae, an, au = vessel_to_enu(off, tr.heading, tr.pitch, tr.roll)
@@ -209,7 +175,7 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
         if errors is not None:
             px, py, pz = px + errors[key][:, 0], py + errors[key][:, 1], pz + errors[key][:, 2]
         lon, lat = proj.inverse(px, py)
-        smooth = [_ar1(rng_gnss, ne, 600.0, 1.0) for _ in range(6)]
+        smooth = [ar1(rng_gnss, ne, 600.0, 1.0) for _ in range(6)]
         sdn = np.clip(0.010 * (1 + 0.12 * smooth[0]), 0.006, 0.016)
         sde = np.clip(0.010 * (1 + 0.12 * smooth[1]), 0.006, 0.016)
         sdu = np.clip(0.020 * (1 + 0.12 * smooth[2]), 0.012, 0.032)
@@ -230,15 +196,15 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
 
     step("nmea")
     ax, ay, az = antennas["port_pos"]
-    dgps = [_ar1(rng_nav, ne, c.dgps_tau_s, s) for s in (c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_v_m)]
+    dgps = [ar1(rng_nav, ne, c.dgps_tau_s, s) for s in (c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_h_m / np.sqrt(2), c.dgps_sigma_v_m)]
     lon, lat = proj.inverse(ax[k1] + dgps[0], ay[k1] + dgps[1])
     dt = 1.0 / hz
     vx = np.gradient(ax, dt)[k1] + rng_nav.normal(0.0, 0.03, ne)
     vy = np.gradient(ay, dt)[k1] + rng_nav.normal(0.0, 0.03, ne)
     conv = proj.grid_convergence_deg(lon, lat)
     cog = np.mod(np.rad2deg(np.arctan2(vx, vy)) + conv, 360.0)
-    sats = np.clip(np.round(11 + 1.8 * _ar1(rng_nav, ne, 900.0, 1.0)), 8, 14)
-    hdop = np.clip(0.8 + 0.08 * _ar1(rng_nav, ne, 600.0, 1.0), 0.6, 1.2)
+    sats = np.clip(np.round(11 + 1.8 * ar1(rng_nav, ne, 900.0, 1.0)), 8, 14)
+    hdop = np.clip(0.8 + 0.08 * ar1(rng_nav, ne, 600.0, 1.0), 0.6, 1.2)
     age = 1.0 + (np.arange(ne) % 5)
     paths["nmea"] = out / "raw" / "nav.nmea"
     write_lines(paths["nmea"], nav_lines(t1, lat, lon, az[k1] + dgps[2] - c.geoid_separation_m, c.geoid_separation_m,

@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from .config import SimConfig
+from .noise import ar1, bursts
 
 __all__ = [
     "messy_streams", "inject_spikes", "float_spans", "gnss_errors", "degrade_quality", "span_pings",
@@ -49,20 +50,13 @@ def messy_streams(seed: int) -> dict[str, np.random.Generator]:
     return {name: np.random.default_rng(s) for name, s in zip(_STREAMS, root.spawn(len(_STREAMS)))}
 
 
-def _bursts(rng, eligible: np.ndarray, fraction: float, lengths: tuple[int, int]):
-    """Bursts of consecutive eligible samples covering about ``fraction`` of them → (mask, burst id or −1)."""
-    from .day import _bursts as bursts
-
-    return bursts(rng, eligible, fraction, lengths)
-
-
 def inject_spikes(rng, depth: np.ndarray, d_true: np.ndarray, eligible: np.ndarray, c: SimConfig):
     """Fish/weed returns: bursts among ``eligible`` pings made shallower by a fraction of the true depth.
 
     Each burst draws its fraction in ``c.spike_shallower`` (a school at one depth), each ping ±0.03 around
     it. Returns (mask, new depth array, number of bursts).
     """
-    mask, ids = _bursts(rng, eligible, c.spike_fraction, c.spike_burst)
+    mask, ids = bursts(rng, eligible, c.spike_fraction, c.spike_burst)
     if not mask.any():
         return mask, depth, 0
     lo, hi = c.spike_shallower
@@ -113,12 +107,6 @@ def span_pings(t_ping: np.ndarray, spans, *, open_s: float = 1.0) -> np.ndarray:
     return mask
 
 
-def _ar1(rng, n: int, tau_s: float, sigma: float):
-    from .day import _ar1 as ar1
-
-    return ar1(rng, n, tau_s, sigma)
-
-
 def gnss_errors(rngs: dict, n_epochs: int, float_mask: np.ndarray, single_mask: np.ndarray, c: SimConfig,
                 antennas=("port_pos", "stbd_pos")) -> dict[str, np.ndarray]:
     """Position errors (E, N, U per epoch, shape (n, 3)) per antenna: zero where the solution is fixed.
@@ -133,12 +121,12 @@ def gnss_errors(rngs: dict, n_epochs: int, float_mask: np.ndarray, single_mask: 
             (single_mask, rngs["single"], (c.single_sigma_h_m, c.single_sigma_h_m, c.single_sigma_v_m), 120.0, 0.9, True)):
         if not mask.any():
             continue
-        common = np.column_stack([_ar1(rng, n_epochs, tau, np.sqrt(fc) * s) for s in sig])
+        common = np.column_stack([ar1(rng, n_epochs, tau, np.sqrt(fc) * s) for s in sig])
         for a in antennas:
             if white:
                 own = np.column_stack([rng.normal(0.0, np.sqrt(1 - fc) * s, n_epochs) for s in sig])
             else:
-                own = np.column_stack([_ar1(rng, n_epochs, tau, np.sqrt(1 - fc) * s) for s in sig])
+                own = np.column_stack([ar1(rng, n_epochs, tau, np.sqrt(1 - fc) * s) for s in sig])
             out[a][mask] = (common + own)[mask]
     return out
 

@@ -12,7 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 from pyproj import CRS
+from scipy.spatial import cKDTree
 
 from ..errors import ConfigError
 from ..geodesy import Projector
@@ -115,8 +117,6 @@ class River:
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         if s0 is None:
             if self._tree is None:
-                from scipy.spatial import cKDTree
-
                 self._tree = cKDTree(np.column_stack([self.x, self.y]))
             _, i = self._tree.query(np.column_stack([x.ravel(), y.ravel()]))
             s = self.chainage[i].reshape(x.shape)
@@ -150,8 +150,6 @@ class River:
 
     def _check_geometry(self):
         """The centreline and both banks must be simple lines that do not cross each other."""
-        import shapely
-
         s = self.chainage[::5]
         w = self.width(s)
         lines = [shapely.LineString(np.column_stack(self.to_xy(s, f * w / 2))) for f in (0.0, 1.0, -1.0)]

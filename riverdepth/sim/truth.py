@@ -10,6 +10,7 @@ import pandas as pd
 
 from ..errors import InputFormatError
 from ..flags import Flag
+from .messy import STATUS_FLAGS
 
 __all__ = ["compare_with_truth", "cross_section_agreement", "read_truth"]
 
@@ -74,8 +75,6 @@ FILTER_FLAGS = (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO | Flag.SPIK
 def score_qc(status, flags, meta: dict) -> dict:
     """Filters against truth: a bad ping is caught when the flag meant for its kind is set; a good ping is
     falsely flagged when any filter flag is set."""
-    from .messy import STATUS_FLAGS
-
     meant = {**STATUS_FLAGS, **{k: v["caught_by"] for k, v in meta.get("messy", {}).get("statuses", {}).items()}}
     good = status == "good"
     caught = np.zeros(status.shape, bool)

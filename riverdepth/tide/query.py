@@ -1,4 +1,5 @@
-"""What the ``riverdepth tide`` commands compute: the level at a place and time, a series, a day's plot.
+"""What the ``riverdepth tide`` commands compute: the level at a place and time, a series, the day drawn
+(:func:`riverdepth.products.plots.plot_tide_day`).
 
 Each function takes a source from :func:`riverdepth.tide.load_tide_source` (a :class:`RiverTide` or a
 single :class:`GaugeSource`) and plain arguments, and returns plain data; the CLI only prints it.
@@ -8,18 +9,16 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path
 
 import numpy as np
 
 from ..errors import TideError
 from ..geodesy import Projector, parse_lat_lon
-from ..io.atomic import atomic_path
 from .halfwave import as_utc_ns
-from .river import RiverTide, TideFlag
+from .river import TideFlag
 from .sources import GaugeSource
 
-__all__ = ["Place", "resolve_place", "level_at", "series_between", "parse_step", "plot_day", "flag_names"]
+__all__ = ["Place", "resolve_place", "level_at", "series_between", "parse_step", "day_of", "flag_names"]
 
 _STEP_UNITS = {"s": 1, "sec": 1, "second": 1, "seconds": 1, "min": 60, "m": 60, "minute": 60, "minutes": 60,
                "h": 3600, "hour": 3600, "hours": 3600}
@@ -128,7 +127,7 @@ def series_between(source, place: Place, start, end, step) -> tuple[np.ndarray, 
     return t, r.level_m, r.uncertainty_m
 
 
-def _day_of(source, date) -> np.datetime64:
+def day_of(source, date) -> np.datetime64:
     if date is not None:
         try:
             return np.datetime64(str(date), "D")
@@ -138,50 +137,3 @@ def _day_of(source, date) -> np.datetime64:
     if np.isnat(span[0]):
         raise TideError("the source has no fixed span (a prediction or a constant): give --date")
     return np.datetime64(span[0], "D")
-
-
-def plot_day(source, path, *, date=None, places: list[Place] | None = None, step_min: float = 5.0) -> Path:
-    """Draw the level at each gauge (and at each place) over one UTC day; write ``path`` (PNG/PDF/SVG)."""
-    # matplotlib (heavy) only to draw: _pyplot imports it with a non-interactive backend. products sits above
-    # tide, so this stays inside the function until plot_day moves to products
-    from ..products.plots import _pyplot
-
-    plt = _pyplot()
-    day = _day_of(source, date)
-    t = day.astype("datetime64[ns]") + np.arange(0, 24 * 60 + 1, step_min).astype("timedelta64[m]")
-    gauges = [source] if isinstance(source, GaugeSource) else list(source.sources)
-    chain = [math.nan] if isinstance(source, GaugeSource) else list(source.chainages_m)
-    fig, ax = plt.subplots(figsize=(11, 5.5), constrained_layout=True)
-    x = t.astype("datetime64[m]").astype(object)
-    for g, c in zip(gauges, chain):
-        lev = g.level(t)
-        label = f"{g.name} ({g.method}" + (f", {c / 1000:.1f} km" if math.isfinite(c) else "") + ")"
-        line, = ax.plot(x, lev, lw=1.4, label=label)
-        if g.method != "constant":
-            try:
-                te, he, ke = g.extremes(t[0], t[-1])
-            except TideError:
-                te = np.zeros(0, "datetime64[ns]")
-            if te.size:
-                ax.plot(te.astype("datetime64[m]").astype(object), he, "o", ms=4, color=line.get_color())
-    for p in places or []:
-        if isinstance(source, RiverTide):
-            r = source.level(p.chainage_m, t)
-            line, = ax.plot(x, r.level_m, "k--", lw=1.6, label=f"at {p.text}")
-            ax.fill_between(x, r.level_m - r.uncertainty_m, r.level_m + r.uncertainty_m, color="k", alpha=0.12,
-                            lw=0, label="±1 σ")
-    datum = gauges[0].datum or "datum"
-    ax.set_xlabel(f"{np.datetime_as_string(day)} (UTC)")
-    ax.set_ylabel(f"level (m above {datum})")
-    title = getattr(source, "origin", "") or getattr(source, "source", "")
-    ax.set_title(f"Tide {Path(title).name if title else ''}: curves at the gauges (dots: high/low waters)", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
-    import matplotlib.dates as mdates  # matplotlib: heavy, loaded only to draw (see above)
-
-    ax.xaxis.set_major_formatter(mdates.DateFormatter("%H:%M"))
-    path = Path(path)
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=120, format=path.suffix.lstrip(".").lower() or "png")
-    plt.close(fig)
-    return path
