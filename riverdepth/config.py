@@ -372,7 +372,7 @@ def _shown_default(f: dataclasses.Field) -> str:
         return "–"
     if isinstance(d, bool):
         return str(d).lower()
-    if isinstance(d, float):
+    if isinstance(d, int | float):
         return f"{d:g}"
     return f"`{d}`"
 
