@@ -8,13 +8,13 @@ data: riverdepth writes them into survey.gpkg's layer_styles table and beside be
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 from qgis.core import (  # noqa: E402
@@ -25,7 +25,13 @@ from qgis.core import (  # noqa: E402
     QgsSimpleLineSymbolLayer, QgsLabeling)
 from qgis.PyQt.QtGui import QColor, QFont  # noqa: E402
 
-from riverdepth.products.styles import DEPTH_BOUNDS, DEPTH_COLOURS, DEPTH_LABELS, PASS_COLOURS
+# the styles module by its path: importing the riverdepth package would need its dependencies in the QGIS Python
+_spec = importlib.util.spec_from_file_location("riverdepth_styles",
+                                               ROOT / "riverdepth" / "products" / "styles" / "__init__.py")
+_styles = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_styles)
+DEPTH_BOUNDS, DEPTH_COLOURS, DEPTH_LABELS, PASS_COLOURS = (_styles.DEPTH_BOUNDS, _styles.DEPTH_COLOURS, _styles.DEPTH_LABELS,
+                                                           _styles.PASS_COLOURS)
 
 OUT = ROOT / "riverdepth" / "products" / "styles"
 CATEGORIES = QgsMapLayer.Symbology | QgsMapLayer.Labeling | QgsMapLayer.Rendering

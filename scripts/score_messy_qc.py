@@ -20,13 +20,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from riverdepth.soundings import qc
-from riverdepth.position import timebase
+from riverdepth.flags import Flag
 from riverdepth.io.ppk import read_pos
 from riverdepth.pipeline import process
-from riverdepth.soundings.qc import Flag
-from riverdepth.sim.config import MESSY
+from riverdepth.position import timebase
+from riverdepth.position.gnss import flags_at, gnss_quality
 from riverdepth.sim import SimConfig, simulate_day
+from riverdepth.sim.config import MESSY
+from riverdepth.soundings import qc
 
 SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
              idle_end_s=60.0, outage_start_km=6.5, outage_minutes=3.0)
@@ -44,17 +45,17 @@ def filter_flags(folder: Path) -> tuple[np.ndarray, pd.Series]:
     s = res.soundings
     cfg = res.config
     t, d = s.time.to_numpy(), s.depth_raw_m.to_numpy()
-    flags = qc.depth_gate(d, cfg["qc"]["min_depth_m"], cfg["qc"]["max_depth_m"])
+    flags = qc.depth_gate(d, cfg.qc.min_depth_m, cfg.qc.max_depth_m)
     usable = flags == 0
-    draft = cfg["vessel"]["transducer"][2] - cfg["vessel"]["waterline_z"]
+    draft = cfg.vessel.transducer[2] - cfg.vessel.waterline_z
     flags[qc.multiple_echoes(t, d, usable, draft=draft)] |= Flag.MULTIPLE_ECHO
     flags[qc.spikes(t, d, flags == 0)] |= Flag.SPIKE
     for key in ("port_pos", "starboard_pos"):
-        sol = read_pos(cfg["gnss"][key])
+        sol = read_pos(getattr(cfg.gnss, key))
         order, _ = timebase.sort_unique(sol.time)
-        epoch = qc.gnss_quality(sol.q[order], sol.ns[order], sol.sdu[order], sdn=sol.sdn[order], sde=sol.sde[order])
-        flags |= qc.flags_at(sol.time[order], epoch, t)
-    stamp = t + np.timedelta64(int(round(cfg["sounder"]["latency_s"] * 1e9)), "ns")
+        epoch = gnss_quality(sol.q[order], sol.ns[order], sol.sdu[order], sdn=sol.sdn[order], sde=sol.sde[order])
+        flags |= flags_at(sol.time[order], epoch, t)
+    stamp = t + np.timedelta64(int(round(cfg.sounder.latency_s * 1e9)), "ns")
     flags[1:][np.diff(stamp) == np.timedelta64(0, "ns")] |= Flag.TIME_SUSPECT  # a stamp equal to the one before
     truth = pd.read_csv(folder / "truth" / "pings.csv").status
     return flags, truth

@@ -42,6 +42,7 @@ from scipy.signal import savgol_filter
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 
+from ..config import CentrelineSettings as _FIT  # the fit's defaults are those of [centreline]
 from ..errors import CentrelineError
 
 __all__ = ["fit_tracks", "split_passes", "smooth_resample", "longest_path", "reverse_report"]
@@ -207,8 +208,8 @@ def _provisional(cls, lx, ly, crs, name) -> object:
                               "fit each pass separately") from None
 
 
-def fit_tracks(cls, x, y, crs, *, spacing: float = 50.0, smooth_m: float = 1000.0, tolerance: float = 0.05,
-               track=None, vertex_spacing: float = 5.0, name: str = "centreline", **kwargs):
+def fit_tracks(cls, x, y, crs, *, spacing: float = _FIT.fit_spacing_m, smooth_m: float = _FIT.fit_smooth_m,
+               tolerance: float = 0.05, track=None, vertex_spacing: float = 5.0, name: str = "centreline", **kwargs):
     """Fit a centreline to tracks (see the module docstring); returns a ``cls`` with ``fit_report``."""
     if not (spacing > 0 and smooth_m >= 0 and tolerance > 0 and vertex_spacing > 0):
         raise CentrelineError(f"fit: spacing = {spacing!r} m, smooth_m = {smooth_m!r} m, tolerance = "

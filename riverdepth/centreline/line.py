@@ -28,6 +28,8 @@ import numpy as np
 import shapely
 from pyproj import CRS
 
+from ..config import CentrelineSettings as _FIT  # the fit's defaults are those of [centreline]
+from ..config import ProductsSettings
 from ..errors import CentrelineError
 from ..geodesy import WGS84, Projector, grid_scale_factor, parse_lat_lon, resolve_crs, transform_xy
 from ..io.vectors import read_line
@@ -169,8 +171,9 @@ class Centreline:
         return line
 
     @classmethod
-    def fit(cls, x, y, crs, *, spacing: float = 50.0, smooth_m: float = 1000.0, tolerance: float = 0.05,
-            track=None, vertex_spacing: float = 5.0, name: str = "centreline", **kwargs) -> "Centreline":
+    def fit(cls, x, y, crs, *, spacing: float = _FIT.fit_spacing_m, smooth_m: float = _FIT.fit_smooth_m,
+            tolerance: float = 0.05, track=None, vertex_spacing: float = 5.0, name: str = "centreline",
+            **kwargs) -> "Centreline":
         """Fit a centreline to survey tracks: time-ordered positions (metres, NaN gaps allowed).
 
         ``spacing``: chainage bin (m) in which the passes are averaged; ``smooth_m``: smoothing window (m)
@@ -440,7 +443,7 @@ class Centreline:
         count = int(np.floor(self.length / interval * (1 + 1e-12))) + 1
         return np.minimum(np.arange(count) * interval, self.length)
 
-    def stations(self, interval: float = 1000.0, *, at=None) -> dict[str, np.ndarray]:
+    def stations(self, interval: float = ProductsSettings.station_interval_m, *, at=None) -> dict[str, np.ndarray]:
         """Posts every ``interval`` metres from the mouth (or at the chainages ``at``): ``chainage_m``, ``x``,
         ``y``, ``azimuth_deg`` (direction of the line there) and ``label`` (``"km 0"``, ``"km 12.5"``)."""
         chain = self._chainages(interval, at, "station")
