@@ -15,7 +15,7 @@ import numpy as np
 from . import __version__
 from .centreline.line import Centreline
 from .centreline.points import locate_points
-from .config import CentrelineSettings, ProductsSettings
+from .config import CentrelineSettings, ProductsSettings, TideSettings, choices
 from .errors import CentrelineError, OutputExistsError, RiverdepthError
 from .geodesy import Projector, parse_lat_lon, resolve_crs
 from .io.atomic import atomic_write_text
@@ -23,7 +23,7 @@ from .io.inspect import format_report, inspect_log
 from .io.tides import write_series_csv
 from .io.vectors import read_points, read_track, write_centreline
 from .pipeline import process
-from .products import check_outputs, regrid, rereport
+from .products import PRODUCTS, check_outputs, regrid, rereport
 from .products.plots import plot_tide_day
 from .sim import SimConfig, simulate_day
 from .tide import load_tide_source
@@ -212,7 +212,7 @@ def _line_options(q) -> None:
     q.add_argument("--mouth", metavar="LAT,LON", help="chainage 0 at the end nearer this point "
                                                      "(write --mouth=-0.98,117.3 for a negative latitude)")
     q.add_argument("--reverse", action="store_true", help="turn the line round (chainage from the other end)")
-    q.add_argument("--distance", choices=["grid", "ground"], default="grid",
+    q.add_argument("--distance", choices=choices("centreline", "distance"), default=CentrelineSettings.distance,
                    help="chainage in grid metres of the CRS (default) or true ground metres (scale factor, height)")
     q.add_argument("--height", type=float, default=0.0, metavar="M",
                    help="ellipsoidal height of the river for --distance ground (default 0)")
@@ -291,7 +291,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder (created if missing)")
     p.add_argument("--overwrite", action="store_true", help="replace existing products in DIR")
     p.add_argument("--products", nargs="+", metavar="NAME",
-                   choices=["gpkg", "grid", "approach", "profile_csv", "profile_png", "figures", "report", "summary"],
+                   choices=list(PRODUCTS),
                    help="write only these products (default: all): gpkg (survey.gpkg), grid (bed_surface.tif), "
                         "approach (nearest_approach.csv), profile_csv, profile_png, figures (figures/*.png), "
                         "report (report.html, needs summary and figures), summary (summary.json)")
@@ -336,7 +336,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"surveyed corridor half-width across, m ({d.corridor_across_m:g})")
     p.add_argument("--corridor-along", type=float, metavar="M",
                    help=f"surveyed corridor reach along, m ({d.corridor_along_m:g})")
-    p.add_argument("--extent", choices=["band", "corridor"], help="grid the band between passes too, or only the "
+    p.add_argument("--extent", choices=choices("products", "grid_extent"), help="grid the band between passes too, or only the "
                                                                   f"surveyed corridor (default {d.grid_extent})")
     p.add_argument("--contour-interval", type=float, metavar="M",
                    help=f"contour interval, m (default {d.contour_interval_m:g})")
@@ -380,7 +380,7 @@ def build_parser() -> argparse.ArgumentParser:
             g.add_argument("--chainage-km", type=float, metavar="KM", help="chainage along the river (km from the mouth)")
             g.add_argument("--at", metavar="LAT,LON", help="a position (WGS 84 degrees), located on the centreline "
                                                           "(write --at=-0.5,117.1 for a negative latitude)")
-        q.add_argument("--beyond", choices=["hold", "refuse"], default="hold",
+        q.add_argument("--beyond", choices=choices("tide", "beyond_gauges"), default=TideSettings.beyond_gauges,
                        help="beyond the end gauges: hold the nearest gauge (flagged) or give no level")
         q.add_argument("--centreline", metavar="FILE", help="centreline for --at and for placing gauges "
                                                             "(default: SOURCE/centreline.csv)")

@@ -19,7 +19,7 @@ from typing import Any
 
 from .errors import ConfigError, InputFileError
 
-__all__ = ["SurveyConfig", "load_config", "SCHEMA", "SECTIONS", "REQUIRED", "markdown_table", "SurveySettings",
+__all__ = ["SurveyConfig", "load_config", "SCHEMA", "SECTIONS", "REQUIRED", "choices", "markdown_table", "SurveySettings",
            "GnssSettings", "SounderSettings", "VesselSettings", "CentrelineSettings", "TideSettings", "QcSettings",
            "TruthSettings", "ProductsSettings"]
 
@@ -219,6 +219,11 @@ class SurveyConfig:
             values[key] = value if value is None else _coerce(keys[key], value, f"{self.path}: {section}.{key}",
                                                               Path(self.path).parent)
         return dataclasses.replace(self, **{section: dataclasses.replace(getattr(self, section), **values)})
+
+
+def choices(section: str, key: str) -> tuple:
+    """The allowed values of ``section.key`` (empty when any value of its kind is allowed)."""
+    return _section_keys(section, "survey.toml")[key].metadata["choices"]
 
 
 def _plain(v):
