@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pickle
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,9 +13,10 @@ from pyproj import Geod
 from riverdepth.centreline.line import Centreline
 from riverdepth.errors import CentrelineError, InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
+from tests.paths import SHARED_DATA
 
 CRS = "EPSG:32750"
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+DATA = SHARED_DATA
 MAHAKAM = DATA / "mahakam" / "centreline_points.csv"
 
 

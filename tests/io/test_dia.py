@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,8 +9,9 @@ import pytest
 from riverdepth.errors import InputFormatError
 from riverdepth.io.dia import is_dia, read_dia
 from riverdepth.io.tides import read_extremes_file, read_gauge_file, read_series_file
+from tests.paths import SHARED_DATA
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "tide"
+DATA = SHARED_DATA / "tide"
 
 EXT_HEAD = """[IDT;*DIF*;A;CENT;20190213]
 [W3H]

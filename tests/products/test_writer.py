@@ -9,7 +9,6 @@ import os
 import shutil
 import subprocess
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -25,6 +24,7 @@ from riverdepth.soundings.qc import REJECTING
 from riverdepth.products.writer import PRODUCTS, check_outputs, regrid, rereport, write_products
 from riverdepth.sim import River, SimConfig, simulate_day
 from riverdepth.products.styles import style_names
+from tests.paths import SCRIPTS
 
 SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
                   idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
@@ -194,7 +194,7 @@ def test_qgis_renders_the_styled_geopackage(day, tmp_path):
     if not py or subprocess.run([py, "-c", "import qgis.core"], capture_output=True).returncode != 0:
         pytest.skip("QGIS (python3-qgis) is not installed")
     folder, _ = day
-    script = Path(__file__).resolve().parents[1] / "scripts" / "render_qgis.py"
+    script = SCRIPTS / "render_qgis.py"
     png = tmp_path / "render.png"
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
     run = subprocess.run([py, str(script), str(folder / "out"), "--png", str(png)], capture_output=True, text=True,

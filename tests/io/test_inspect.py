@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,9 @@ from riverdepth.io.inspect import detect_format, format_report, inspect_log
 from riverdepth.io.gpstime import utc_to_gps
 from riverdepth.io.nmea import format_sentence as S
 from riverdepth.io.ppk import write_pos
+from tests.paths import SHARED_DATA
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "nmea"
+DATA = SHARED_DATA / "nmea"
 
 
 def _rmc(hms):

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,8 +11,9 @@ from hypothesis import strategies as st
 
 from riverdepth.errors import ConfigError, InputFileError, InputFormatError, RiverdepthError
 from riverdepth.io.nmea import checksum, format_sentence, read_nmea
+from tests.paths import SHARED_DATA
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "nmea"
+DATA = SHARED_DATA / "nmea"
 S = format_sentence
 
 

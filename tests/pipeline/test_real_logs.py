@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 
 from riverdepth.cli import main
+from tests.paths import SHARED_DATA
 
-NMEA = Path(__file__).resolve().parents[2] / "shared" / "data" / "nmea"
+NMEA = SHARED_DATA / "nmea"
 
 # (log, survey date for time-only logs, a short straight centreline through the area (lat, lon), pings (DPT or DBT))
 LOGS = [

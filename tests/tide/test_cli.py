@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from riverdepth.cli import main
 from riverdepth.tide import load_tide_source
+from tests.paths import REPO
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = REPO
 MAHAKAM = ROOT / "tide_tables" / "mahakam_2006-08-02"
 VLISSINGEN = ROOT / "tide_tables" / "vlissingen_2019"
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -11,9 +10,10 @@ import pytest
 from riverdepth.centreline.line import Centreline
 from riverdepth.cli import main
 from riverdepth.geodesy import Projector
+from tests.paths import SHARED_DATA
 
 CRS = "EPSG:32750"
-MAHAKAM = Path(__file__).resolve().parents[2] / "shared" / "data" / "mahakam" / "centreline_points.csv"
+MAHAKAM = SHARED_DATA / "mahakam" / "centreline_points.csv"
 
 
 def truth_line():

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,8 +9,9 @@ import pytest
 from riverdepth.tide import ShapeModel, ShapeSource, TableSource, find_extremes, learn_shape
 from riverdepth.tide.shape import table_events_over
 from riverdepth.tide.sources import to_ns, to_seconds
+from tests.paths import SHARED_DATA
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+DATA = SHARED_DATA
 T0 = np.datetime64("2024-01-01T00:00:00", "ns")
 T0S = float(to_seconds(T0))
 DEG_H = np.pi / 180 / 3600  # deg/h → rad/s

@@ -8,6 +8,7 @@ import pytest
 from riverdepth.errors import RiverdepthWarning
 from riverdepth.tide import RiverTide, TableSource, TideFlag, pair_events
 from riverdepth.tide.sources import Events, to_seconds
+from tests.paths import TIDE_TABLES
 
 T0 = np.datetime64("2024-03-01T00:00:00", "ns")
 OMEGA = 2 * np.pi / (12.4206 * 3600.0)
@@ -173,7 +174,7 @@ def test_pairing_of_real_mahakam_tables():
 
     from riverdepth.tide import load_tide_source
 
-    rt = load_tide_source(Path(__file__).resolve().parents[1] / "tide_tables" / "mahakam_2006-08-02")
+    rt = load_tide_source(TIDE_TABLES / "mahakam_2006-08-02")
     for p in rt.pairs:
         np.testing.assert_array_equal(p.index_a, [0, 1, 2])
         np.testing.assert_array_equal(p.index_b, [0, 1, 2])

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,9 +9,10 @@ import pytest
 from riverdepth.errors import InputFormatError, TideError
 from riverdepth.tide import HarmonicSource, RiverTide, TableSource
 from riverdepth.tide.sources import to_ns, to_seconds
+from tests.paths import SHARED_DATA
 
 utide = pytest.importorskip("utide")
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+DATA = SHARED_DATA
 T0 = np.datetime64("2024-01-01T00:00:00", "ns")
 T0S = float(to_seconds(T0))
 DEG_H = np.pi / 180 / 3600

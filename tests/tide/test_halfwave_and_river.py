@@ -5,7 +5,6 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,9 @@ import pytest
 from riverdepth.errors import RiverdepthWarning, TideError
 from riverdepth.io.tides import Gauge, parse_utc
 from riverdepth.tide import RiverTide, TideFlag, halfwave_level, halfwave_level_rows
+from tests.paths import SHARED_DATA
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+DATA = SHARED_DATA
 T0 = np.datetime64("2024-03-01T00:00:00", "ns")
 OMEGA = 2 * np.pi / (12.4206 * 3600.0)  # M2, rad/s
 

@@ -10,8 +10,9 @@ import pytest
 
 from riverdepth.pipeline import process
 from riverdepth.sim import SimConfig, simulate_day
+from tests.paths import NOTEBOOKS as NOTEBOOK_DIR
 
-NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
+NOTEBOOKS = sorted(NOTEBOOK_DIR.glob("*.ipynb"))
 SHORT = SimConfig(start_km=14.0, turn_km=9.0, end_km=14.0, stop_km=12.0, stop_minutes=2.0, idle_start_s=30.0,
                   idle_end_s=30.0, outage_start_km=13.5, outage_minutes=1.0)
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,9 @@ from riverdepth.io.tides import read_gauge_index, read_series_file, read_tide_ta
 from riverdepth.tide import (ConstantSource, HarmonicSource, RiverTide, SecondarySource, SeriesSource, ShapeSource,
     TableSource, find_extremes, load_tide_source, read_gauge_sources)
 from riverdepth.tide.sources import to_ns, to_seconds
+from tests.paths import REPO, SHARED_DATA
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = REPO
 T0 = np.datetime64("2024-03-01T00:00:00", "ns")
 T0S = float(to_seconds(T0))
 OMEGA = 2 * np.pi / (12.4206 * 3600.0)
@@ -168,9 +168,9 @@ def test_single_files_load_as_their_source(tide_dir, tmp_path):
 
 def test_datum_mismatch_warns(tmp_path):
     """A DIA-style file in NAP listed as CD without datum_shift_m: a warning names both datums; a shift silences it."""
-    if not (ROOT.parent / "shared" / "data" / "tide" / "VLISSGN_ext.txt").exists():
+    if not (SHARED_DATA / "tide" / "VLISSGN_ext.txt").exists():
         pytest.skip("Vlissingen DIA file not found")
-    src = ROOT.parent / "shared" / "data" / "tide" / "VLISSGN_ext.txt"
+    src = SHARED_DATA / "tide" / "VLISSGN_ext.txt"
     (tmp_path / "gauges.csv").write_text(f"name,latitude_deg,longitude_deg,datum,file\nV,51.44,3.60,CD,{src}\n")
     with pytest.warns(RiverdepthWarning, match="listed in datum 'CD' but .* above 'NAP'"):
         g = read_gauge_sources(tmp_path)[0]
