@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import numpy as np
 import pandas as pd
@@ -12,24 +13,30 @@ import pytest
 from riverdepth.errors import OutputExistsError
 from riverdepth.pipeline import process
 from riverdepth.soundings.qc import REJECTING, Flag
-from riverdepth.sim import SimConfig, simulate_day
 from riverdepth.sim.truth import cross_section_agreement
+from tests.days import survey_toml_elsewhere
 
-# ~1.2 h in the rough reach near the mouth (second echoes, waves), with a stop and a base outage
-SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
-                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+# The short day of tests/days.py (SHORT: ~1.3 h in the rough reach near the mouth, second echoes and waves, a stop
+# and a base outage), processed once for the session by conftest.py's short_products.
+
+
+@pytest.fixture
+def result(short_products):
+    return short_products.result
+
+
+@pytest.fixture
+def day(short_products):
+    """The processed day's input folder (products in day / "out"); read-only."""
+    return short_products.folder
 
 
 @pytest.fixture(scope="module")
-def day(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("day")
-    simulate_day(folder, SHORT)
-    return folder
-
-
-@pytest.fixture(scope="module")
-def result(day):
-    return process(day / "survey.toml", day / "out")
+def rerun(short_products, tmp_path_factory):
+    """The processed short day run again with overwrite=True over a copy of its products: (out, result)."""
+    out = tmp_path_factory.mktemp("rerun") / "out"
+    shutil.copytree(short_products.out, out)
+    return out, process(short_products.folder / "survey.toml", out, overwrite=True)
 
 
 def test_every_ping_is_accounted_for(result, day):
@@ -97,24 +104,24 @@ def test_geopackage_layers_open_with_crs(result, day):
     assert (rej.qc_flags.to_numpy() & Flag.NO_POSITION).all()
 
 
-def test_outputs_refuse_overwrite_and_are_reproducible(result, day):
-    """A second run needs overwrite=True and gives the same profile and summary counts."""
+def test_outputs_refuse_overwrite_and_are_reproducible(result, day, rerun):
+    """A second run needs overwrite=True and then gives the same profile and summary counts, no temporaries."""
+    before = (day / "out" / "profile.csv").read_bytes()
     with pytest.raises(OutputExistsError, match="--overwrite"):
         process(day / "survey.toml", day / "out")
-    before = (day / "out" / "profile.csv").read_bytes()
-    again = process(day / "survey.toml", day / "out", overwrite=True)
     assert (day / "out" / "profile.csv").read_bytes() == before
+    out, again = rerun
+    assert (out / "profile.csv").read_bytes() == before
     assert again.summary["pings"] == result.summary["pings"]
-    assert not list((day / "out").glob(".*tmp-*"))
-    summary = json.loads((day / "out" / "summary.json").read_text())
+    assert not list(out.glob(".*tmp-*"))
+    summary = json.loads((out / "summary.json").read_text())
     assert summary["pings"]["total"] == result.summary["pings"]["total"]
 
 
-def test_fitted_centreline_when_none_is_given(day, tmp_path):
+def test_fitted_centreline_when_none_is_given(short_day, tmp_path):
     """Without a centreline file one is fitted from the track, and the passes still agree by cross-section."""
-    text = (day / "survey.toml").read_text().replace('file = "centreline.csv"', "")
-    toml = day / "survey_fit.toml"
-    toml.write_text(text)
+    day = short_day
+    toml = survey_toml_elsewhere(day, tmp_path, ('file = "centreline.csv"', ""))
     res = process(toml)
     assert res.centreline_source.startswith("fitted from the track")
     tr = np.loadtxt(day / "truth" / "pings.csv", delimiter=",", skiprows=1, usecols=4)
@@ -132,11 +139,12 @@ def test_fitted_centreline_when_none_is_given(day, tmp_path):
     assert res.summary["pings"]["per_flag"]["TIDE_HELD"] > 0.9 * res.summary["pings"]["soundings_layer"]
 
 
-def test_interrupted_run_keeps_previous_products(result, day, monkeypatch):
+def test_interrupted_run_keeps_previous_products(day, tmp_path, monkeypatch):
     """Ctrl-C while the GeoPackage is being written leaves the previous products intact, no temp files."""
     import riverdepth.io.gpkg as gpkg
 
-    out = day / "out"
+    out = tmp_path / "out"
+    shutil.copytree(day / "out", out)
     before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
     real = gpkg.pyogrio.write_dataframe
     calls = {"n": 0}
@@ -150,19 +158,20 @@ def test_interrupted_run_keeps_previous_products(result, day, monkeypatch):
     monkeypatch.setattr(gpkg.pyogrio, "write_dataframe", interrupted)
     with pytest.raises(KeyboardInterrupt):
         process(day / "survey.toml", out, overwrite=True)
+    assert calls["n"] == 3
     after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
     assert after == before
     assert not [p for p in out.iterdir() if ".tmp-" in p.name]
 
 
-def test_rerun_gives_identical_products(result, day, tmp_path):
+def test_rerun_gives_identical_products(day, rerun):
     """The same inputs give the same layers, profile, CD model and counts (wall-clock timings aside)."""
-    a, b = tmp_path / "a", tmp_path / "b"
-    process(day / "survey.toml", a)
-    process(day / "survey.toml", b)
+    a, b = day / "out", rerun[0]
     for name in ("profile.csv", "cd_separation.csv"):
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
-    for layer, _ in pyogrio.list_layers(a / "survey.gpkg"):
+    layers = pyogrio.list_layers(a / "survey.gpkg")
+    assert [name for name, _ in layers] == [name for name, _ in pyogrio.list_layers(b / "survey.gpkg")]
+    for layer, _ in layers:
         pd.testing.assert_frame_equal(pyogrio.read_dataframe(a / "survey.gpkg", layer=layer),
                                       pyogrio.read_dataframe(b / "survey.gpkg", layer=layer))
     sa, sb = (json.loads((d / "summary.json").read_text()) for d in (a, b))
@@ -171,11 +180,7 @@ def test_rerun_gives_identical_products(result, day, tmp_path):
     assert sa == sb
 
 
-def test_latency_is_estimated_from_the_data(day, tmp_path):
+def test_latency_is_estimated_from_the_data(short_with_latency):
     """With sounder.latency_s misconfigured as 0.05 s, the data give back the true 0.35 s (+ jitter) within 0.05 s."""
-    toml = tmp_path / "survey.toml"
-    toml.write_text((day / "survey.toml").read_text().replace("latency_s = 0.35", "latency_s = 0.05")
-                    .replace('"raw/', f'"{day}/raw/').replace('"tide_tables"', f'"{day}/tide_tables"')
-                    .replace('"centreline.csv"', f'"{day}/centreline.csv"').replace('"truth"', f'"{day}/truth"'))
-    est = process(toml).summary["sounder_latency"]
+    est = short_with_latency(0.05).summary["sounder_latency"]
     assert est["estimated"] and est["estimated_s"] == pytest.approx(0.3525, abs=0.05)

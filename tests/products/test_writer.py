@@ -3,6 +3,8 @@ the bed-surface GeoTIFF, the nearest-approach table, summary, and redoing the gr
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import hashlib
 import json
 import os
@@ -19,48 +21,52 @@ import rasterio
 from riverdepth.cli import main
 from riverdepth.errors import OutputExistsError
 from riverdepth.io.gpkg import read_metadata, read_styles
-from riverdepth.pipeline import process
 from riverdepth.soundings.qc import REJECTING
-from riverdepth.products.writer import PRODUCTS, check_outputs, regrid, rereport, write_products
-from riverdepth.sim import River, SimConfig, simulate_day
+from riverdepth.products.writer import FIGURES, PRODUCTS, check_outputs, regrid, rereport, write_products
+from riverdepth.sim import River
 from riverdepth.products.styles import style_names
+from tests.days import CROSS_SECTIONS_M, LANDMARK, SHORT
+from tests.images import ink, png_size
 from tests.paths import SCRIPTS
 
-SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
-                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
 LAYERS = {"soundings", "track", "centreline", "stations", "cross_sections", "gauges", "landmarks", "nearest_approach",
           "contours", "coverage", "rejected"}
 
 
-@pytest.fixture(scope="module")
-def day(tmp_path_factory):
-    """The short day with a landmark on the centreline at km 3 and two chosen cross-sections."""
-    folder = tmp_path_factory.mktemp("products")
-    simulate_day(folder, SHORT)
-    river = River(SHORT)
-    lon, lat = river.projector.inverse(*river.to_xy(3000.0, 0.0))
-    (folder / "landmarks.csv").write_text(f"name,latitude_deg,longitude_deg,kind\nPier 3,{lat:.8f},{lon:.8f},bridge pier\n")
-    with open(folder / "survey.toml", "a") as fh:
-        fh.write('\n[products]\nlandmarks = "landmarks.csv"\ncross_sections_m = [3000, 5000]\n')
-    result = process(folder / "survey.toml", folder / "out")
-    return folder, result
+@pytest.fixture
+def day(short_products):
+    """The short day with a landmark on the centreline at km 3 and two chosen cross-sections (conftest.py's
+    short_products, processed once for the session): (input folder, result); products in folder / "out"."""
+    return short_products.folder, short_products.result
 
 
 def test_every_product_is_written(day):
-    """All products exist; the GeoPackage holds every layer, spatial ones in the survey CRS."""
-    folder, _ = day
+    """Every product is written and holds what it says: the GeoPackage every layer (spatial ones in the survey
+    CRS), soundings as many as the summary counts; profile.csv the result's profile; summary.json the result's
+    summary; every figure drawn (a figure that fails is only warned about) into a PNG that is drawn on."""
+    folder, result = day
     out = folder / "out"
-    for name in PRODUCTS.values():
-        assert (out / name).exists(), name
+    summary = json.loads((out / "summary.json").read_text())
+    assert {k: v for k, v in summary.items() if k != "timings_s"} == json.loads(json.dumps(
+        {k: v for k, v in result.summary.items() if k != "timings_s"}, default=str))
+    assert summary["products"] == {key: str(out / name) for key, name in PRODUCTS.items()}
     layers = dict(pyogrio.list_layers(out / "survey.gpkg"))
     assert LAYERS <= set(layers)
     for name, geom in layers.items():
         if geom is not None:
             assert pyogrio.read_info(out / "survey.gpkg", layer=name)["crs"] == "EPSG:32750", name
     snd = pyogrio.read_dataframe(out / "survey.gpkg", layer="soundings", read_geometry=False)
+    assert len(snd) == summary["pings"]["soundings_layer"] and snd.accepted.sum() == summary["pings"]["usable"]
     assert {"accepted", "tvu_m", "iho_order", "depth_cd_m", "bed_elevation_m"} <= set(snd.columns)
     assert set(snd.iho_order.unique()) <= {"exclusive", "special", "1a", "2", "none", ""}
-    assert len(list((out / "figures").glob("*.png"))) >= 9
+    profile = pd.read_csv(out / "profile.csv")
+    expected = result.profile.rename(columns={"group": "pass"}).reset_index(drop=True)
+    assert list(profile.columns) == list(expected.columns) and len(profile) == len(expected) > 50
+    pd.testing.assert_frame_equal(profile, expected, check_dtype=False, atol=5e-4)
+    assert summary["figures"] == {key: f"figures/{name}" for key, name in FIGURES.items()}
+    assert sorted(p.name for p in (out / "figures").iterdir()) == sorted(FIGURES.values())
+    for png in [out / "profile.png", *(out / rel for rel in summary["figures"].values())]:
+        assert png_size(png)[0] > 1000 and ink(png) > 0.03, png
 
 
 def test_qgis_styles_are_in_layer_styles(day):
@@ -97,7 +103,7 @@ def test_provenance_in_the_geopackage_metadata(day):
     assert meta["riverdepth_version"] == "0.1.0" and meta["crs"] == "EPSG:32750"
     assert hashes["sounder.log"] == hashlib.sha256((folder / "raw" / "sounder.log").read_bytes()).hexdigest()
     assert any(k.startswith("tide.tables/") for k in hashes)
-    assert meta["config"]["products"]["cross_sections_m"] == [3000.0, 5000.0]
+    assert meta["config"]["products"]["cross_sections_m"] == CROSS_SECTIONS_M
     gdal_view = pyogrio.read_info(gpkg, layer="soundings")["dataset_metadata"]
     assert json.loads(gdal_view["GPKG_METADATA_ITEM_1"])["input_sha256"] == hashes
     assert not (folder / "out" / "survey.gpkg.aux.xml").exists()
@@ -134,11 +140,12 @@ def test_nearest_approach_table(day):
     a = pd.read_csv(folder / "out" / "nearest_approach.csv")
     n_pass = len(result.summary["passes"])
     assert len(a) == (len(result.gauges) + 1) * n_pass
-    pier = a[a.target == "Pier 3"]
-    width = River(SHORT).width(3000.0)
+    name, chainage = LANDMARK
+    pier = a[a.target == name]
+    width = River(SHORT).width(chainage)
     assert not pier.at_pass_end.any()
     assert np.allclose(pier.distance_m, 0.15 * width, atol=25.0)
-    assert np.allclose(pier.boat_chainage_m, 3000.0, atol=5.0)
+    assert np.allclose(pier.boat_chainage_m, chainage, atol=5.0)
     assert pier.time_utc.str.endswith("Z").all()
     assert len(pyogrio.read_dataframe(folder / "out" / "survey.gpkg", layer="nearest_approach")) == len(a)
 
@@ -147,17 +154,18 @@ def test_summary_grid_iho_and_chosen_sections(day):
     """summary.json: grid (with the configured cross-sections), IHO shares, provenance, figure paths."""
     folder, _ = day
     s = json.loads((folder / "out" / "summary.json").read_text())
-    assert s["grid"]["cross_sections_m"] == [3000.0, 5000.0] and s["grid"]["cells"]["surveyed"] > 1000
+    assert s["grid"]["cross_sections_m"] == CROSS_SECTIONS_M and s["grid"]["cells"]["surveyed"] > 1000
     shares = s["iho_s44"]["accepted_soundings"]
     assert shares["n"] > 10000 and 0 <= shares["exclusive"] <= shares["special"] <= shares["1a"] <= shares["2"] <= 1
     assert s["provenance"]["input_sha256"] and set(s["figures"]) >= {"track_chart", "bed_map", "cross_sections"}
     sec = pyogrio.read_dataframe(folder / "out" / "survey.gpkg", layer="cross_sections")
-    assert sec.chainage_m.tolist() == [3000.0, 5000.0]
+    assert sec.chainage_m.tolist() == CROSS_SECTIONS_M
 
 
 def test_only_chosen_products_and_refusal(day, tmp_path):
     """products= writes just those; check_outputs refuses an occupied folder without overwrite."""
     _, result = day
+    result = dataclasses.replace(result, summary=copy.deepcopy(result.summary))  # write_products updates it
     paths = write_products(result, tmp_path, products=["approach", "summary"])
     assert set(paths) == {"approach", "summary"}
     assert sorted(p.name for p in tmp_path.iterdir()) == ["nearest_approach.csv", "summary.json"]
