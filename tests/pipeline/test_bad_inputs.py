@@ -6,30 +6,21 @@ the message. The messages themselves are the documentation of what a user sees.
 
 from __future__ import annotations
 
+import json
 import os
+import re
 import shutil
 
 import pytest
 
 from riverdepth.cli import main
-from riverdepth.sim import SimConfig, simulate_day
-
-SHORT = SimConfig(start_km=5.0, turn_km=1.0, end_km=5.0, stop_km=3.0, stop_minutes=2.0, idle_start_s=30.0,
-                  idle_end_s=30.0, outage_start_km=4.5, outage_minutes=1.0)
-
-
-@pytest.fixture(scope="module")
-def base(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("good")
-    simulate_day(folder, SHORT)
-    return folder
 
 
 @pytest.fixture
-def survey(base, tmp_path):
-    """A fresh copy of the valid survey to break."""
+def survey(tiny_day, tmp_path):
+    """A fresh copy of the valid TINY survey (conftest.py, simulated once for the session) to break."""
     folder = tmp_path / "s"
-    shutil.copytree(base, folder)
+    shutil.copytree(tiny_day, folder)
     return folder
 
 
@@ -44,71 +35,137 @@ def _garbage(path, n=4096):
     path.write_bytes(os.urandom(n).replace(b"$", b"#").replace(b"!", b"#"))
 
 
-# (id, how to break the survey, fragments the one-line message must contain)
+# (id, how to break the survey, the one line on stderr after "riverdepth: error: "). {S} is the survey folder;
+# "…" stands for text the message quotes from elsewhere (the TOML parser, PROJ, the random garbage).
 CASES = [
-    ("missing-toml", lambda f: (f / "survey.toml").unlink(), ["survey.toml", "no such survey file"]),
-    ("binary-toml", lambda f: _garbage(f / "survey.toml"), ["survey.toml"]),
-    ("toml-syntax", lambda f: _edit(f, "[survey]", "[survey"), ["not valid TOML"]),
-    ("unknown-section", lambda f: _edit(f, "[survey]", "[surveyy]\n[survey]"), ["unknown section [surveyy]"]),
-    ("unknown-key", lambda f: _edit(f, "latency_s = 0.35", "latancy_s = 0.35"), ["unknown key sounder.latancy_s", "known in [sounder]"]),
-    ("wrong-type", lambda f: _edit(f, "max_gap_s = 3.0", 'max_gap_s = "3 s"'), ["gnss.max_gap_s", "expected a number"]),
-    ("latency-in-ms", lambda f: _edit(f, "latency_s = 0.35", "latency_s = 350"), ["sounder.latency_s", "in ms", "seconds"]),
-    ("offsets-in-cm", lambda f: _edit(f, "transducer = [1.0, 0.3, 0.6]", "transducer = [150.0, 30.0, 60.0]"), ["vessel.transducer", "metres"]),
-    ("offset-not-3d", lambda f: _edit(f, "transducer = [1.0, 0.3, 0.6]", "transducer = [1.0, 0.3]"), ["vessel.transducer", "[x, y, z]"]),
-    ("crs-does-not-exist", lambda f: _edit(f, 'crs = "auto"', 'crs = "EPSG:999999"'), ["survey.crs", "EPSG:999999", "not a CRS"]),
-    ("crs-geographic", lambda f: _edit(f, 'crs = "auto"', 'crs = "EPSG:4326"'), ["survey.crs", "projected CRS in metres"]),
-    ("bad-date", lambda f: _edit(f, 'date = "2026-03-13"', 'date = "13/03/2026"'), ["survey.date", "YYYY-MM-DD"]),
-    ("bad-choice", lambda f: _edit(f, 'beyond_gauges = "hold"', 'beyond_gauges = "extrapolate"'), ["tide.beyond_gauges", "hold, refuse"]),
-    ("missing-required-key", lambda f: _edit(f, 'log = "raw/sounder.log"', ""), ["missing key sounder.log"]),
-    ("missing-input-file", lambda f: (f / "raw" / "sounder.log").unlink(), ["sounder.log", "does not exist"]),
-    ("no-gnss", lambda f: _edit(f, 'port_pos = "raw/gnss_port.pos"\nstarboard_pos = "raw/gnss_stbd.pos"\nnmea = "raw/nav.nmea"', ""), ["[gnss] needs port_pos"]),
-    ("gnss-mode-without-model", lambda f: _edit(f, 'beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'), ["tide.separation_model"]),
-    ("negative-gap", lambda f: _edit(f, "max_gap_s = 3.0", "max_gap_s = -1.0"), ["gnss.max_gap_s", "> 0"]),
-    ("depth-gate-inverted", lambda f: _edit(f, "max_depth_m = 60.0", "max_depth_m = 0.2"), ["qc.min_depth_m/max_depth_m"]),
-    ("empty-sounder-log", lambda f: (f / "raw" / "sounder.log").write_text(""), ["sounder.log"]),
-    ("binary-sounder-log", lambda f: _garbage(f / "raw" / "sounder.log"), ["sounder.log", "NMEA"]),
-    ("sounder-log-without-depths", lambda f: shutil.copy(f / "raw" / "nav.nmea", f / "raw" / "sounder.log"), ["no DPT, DBT or DBS"]),
-    ("sentence-not-in-log", lambda f: _edit(f, 'sentence = "DPT"', 'sentence = "DBS"'), ["sounder.sentence", "DBS", "DPT"]),
-    ("garbage-pos", lambda f: _garbage(f / "raw" / "gnss_port.pos"), ["gnss_port.pos"]),
-    ("empty-pos", lambda f: (f / "raw" / "gnss_port.pos").write_text(""), ["gnss_port.pos"]),
+    ("missing-toml", lambda f: (f / "survey.toml").unlink(),
+     "{S}/survey.toml: no such survey file (create one like demo-survey/survey.toml written by `riverdepth demo`)"),
+    ("binary-toml", lambda f: _garbage(f / "survey.toml"), "{S}/survey.toml: not a text file (expected TOML)"),
+    ("toml-syntax", lambda f: _edit(f, "[survey]", "[survey"), "{S}/survey.toml: not valid TOML (… (at line 2, column 8))"),
+    ("unknown-section", lambda f: _edit(f, "[survey]", "[surveyy]\n[survey]"),
+     "{S}/survey.toml: unknown section [surveyy] (known: survey, gnss, sounder, vessel, centreline, tide, qc, truth, "
+     "products)"),
+    ("unknown-key", lambda f: _edit(f, "latency_s = 0.35", "latancy_s = 0.35"),
+     "{S}/survey.toml: unknown key sounder.latancy_s (known in [sounder]: log, latency_s, sentence, "
+     "beam_half_angle_deg, nominal_sound_speed_ms, sound_speed_ms, water_temperature_c, salinity_psu)"),
+    ("wrong-type", lambda f: _edit(f, "max_gap_s = 3.0", 'max_gap_s = "3 s"'),
+     "{S}/survey.toml: gnss.max_gap_s = '3 s': expected a number"),
+    ("latency-in-ms", lambda f: _edit(f, "latency_s = 0.35", "latency_s = 350"),
+     "{S}/survey.toml: sounder.latency_s = 350.0: over 10 s — is it in ms? expected seconds"),
+    ("offsets-in-cm", lambda f: _edit(f, "transducer = [1.0, 0.3, 0.6]", "transducer = [150.0, 30.0, 60.0]"),
+     "{S}/survey.toml: vessel.transducer = [150.0, 30.0, 60.0]: offsets over 100 m — are they in centimetres or mm? "
+     "riverdepth expects metres"),
+    ("offset-not-3d", lambda f: _edit(f, "transducer = [1.0, 0.3, 0.6]", "transducer = [1.0, 0.3]"),
+     "{S}/survey.toml: vessel.transducer = [1.0, 0.3]: expected [x, y, z] in metres (x forward, y starboard, z down)"),
+    ("crs-does-not-exist", lambda f: _edit(f, 'crs = "auto"', 'crs = "EPSG:999999"'),
+     "{S}/survey.toml: survey.crs = 'EPSG:999999' is not a CRS pyproj knows (…); use 'auto' or an EPSG code such as "
+     "'EPSG:32750'"),
+    ("crs-geographic", lambda f: _edit(f, 'crs = "auto"', 'crs = "EPSG:4326"'),
+     "{S}/survey.toml: survey.crs = 'EPSG:4326' is not a projected CRS in metres; use 'auto' or e.g. 'EPSG:32750'"),
+    ("bad-date", lambda f: _edit(f, 'date = "2026-03-13"', 'date = "13/03/2026"'),
+     "{S}/survey.toml: survey.date = '13/03/2026': expected YYYY-MM-DD"),
+    ("bad-choice", lambda f: _edit(f, 'beyond_gauges = "hold"', 'beyond_gauges = "extrapolate"'),
+     "{S}/survey.toml: tide.beyond_gauges = 'extrapolate': expected one of hold, refuse"),
+    ("missing-required-key", lambda f: _edit(f, 'log = "raw/sounder.log"', ""),
+     "{S}/survey.toml: missing key sounder.log (path)"),
+    ("missing-input-file", lambda f: (f / "raw" / "sounder.log").unlink(),
+     "{S}/survey.toml: sounder.log: {S}/raw/sounder.log does not exist"),
+    ("no-gnss", lambda f: _edit(f, 'port_pos = "raw/gnss_port.pos"\nstarboard_pos = "raw/gnss_stbd.pos"\nnmea = "raw/nav.nmea"', ""),
+     "{S}/survey.toml: [gnss] needs port_pos (RTKLIB .pos) and/or nmea (a GGA log) for positions"),
+    ("gnss-mode-without-model", lambda f: _edit(f, 'beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'),
+     "{S}/survey.toml: tide.mode = 'gnss' needs tide.separation_model (a cd_separation.csv written by "
+     "`riverdepth process` on an earlier day with tide tables)"),
+    ("negative-gap", lambda f: _edit(f, "max_gap_s = 3.0", "max_gap_s = -1.0"),
+     "{S}/survey.toml: gnss.max_gap_s = -1.0: must be > 0 seconds"),
+    ("depth-gate-inverted", lambda f: _edit(f, "max_depth_m = 60.0", "max_depth_m = 0.2"),
+     "{S}/survey.toml: qc.min_depth_m/max_depth_m = 0.5/0.2: need 0 ≤ min < max"),
+    ("empty-sounder-log", lambda f: (f / "raw" / "sounder.log").write_text(""),
+     "{S}/raw/sounder.log: file is empty (expected NMEA 0183 sentences such as '$GPGGA,...*hh')"),
+    ("binary-sounder-log", lambda f: _garbage(f / "raw" / "sounder.log"),
+     "{S}/raw/sounder.log: no NMEA 0183 sentence in … lines (it looks binary); expected lines such as "
+     "'$GPGGA,...*hh' or '$SDDPT,5.3,0.4*79', optionally after a logger timestamp; first line: …"),
+    ("sounder-log-without-depths", lambda f: shutil.copy(f / "raw" / "nav.nmea", f / "raw" / "sounder.log"),
+     "{S}/raw/sounder.log: no DPT, DBT or DBS depth sentences (found: GGA, RMC, ZDA); is sounder.log the "
+     "echo-sounder log?"),
+    ("sentence-not-in-log", lambda f: _edit(f, 'sentence = "DPT"', 'sentence = "DBS"'),
+     "{S}/survey.toml: sounder.sentence = 'DBS' but {S}/raw/sounder.log has only DPT, DBT"),
+    ("garbage-pos", lambda f: _garbage(f / "raw" / "gnss_port.pos"),
+     "{S}/raw/gnss_port.pos: no RTKLIB solution header ('%' lines) and no llh record in … lines; expected lines such "
+     "as '2026/03/13 22:30:00.000   -0.512345678  117.123456789  12.3456   1  12 ...'"),
+    ("empty-pos", lambda f: (f / "raw" / "gnss_port.pos").write_text(""),
+     "{S}/raw/gnss_port.pos: no RTKLIB solution header ('%' lines) and no llh record in 0 lines; expected lines such "
+     "as '2026/03/13 22:30:00.000   -0.512345678  117.123456789  12.3456   1  12 ...'"),
     ("xyz-pos", lambda f: (f / "raw" / "gnss_port.pos").write_text(
         "% (x/y/z-ecef=WGS84,Q=1:fix,2:float,3:sbas,4:dgps,5:single,6:ppp,ns=# of satellites)\n"
         "%  GPST                      x-ecef(m)      y-ecef(m)      z-ecef(m)   Q  ns\n"
-        "2026/03/13 22:30:00.000  -2867000.0000  5547000.0000  -102000.0000   1  10\n"), ["gnss_port.pos", "llh"]),
-    ("centreline-wrong-columns", lambda f: (f / "centreline.csv").write_text("a,b\n1,2\n3,4\n"), ["centreline.csv", "latitude_deg"]),
+        "2026/03/13 22:30:00.000  -2867000.0000  5547000.0000  -102000.0000   1  10\n"),
+     "{S}/raw/gnss_port.pos: RTKLIB ECEF x/y/z solution; only lat/lon/height (llh) output is supported: set the "
+     "solution format to llh in rtkpost/rnx2rtkp (out-solformat=llh)"),
+    ("centreline-wrong-columns", lambda f: (f / "centreline.csv").write_text("a,b\n1,2\n3,4\n"),
+     "{S}/centreline.csv: no latitude/longitude columns in header ['a', 'b']; accepted column pairs (any case): "
+     "latitude_deg/longitude_deg, lat/lon, latitude/longitude"),
     ("centreline-elsewhere", lambda f: (f / "centreline.csv").write_text(
-        "latitude_deg,longitude_deg\n-0.50,116.50\n-0.40,116.50\n"), ["does not reach the survey"]),
-    ("tide-tables-missing-index", lambda f: (f / "tide_tables" / "gauges.csv").unlink(), ["tide_tables", "gauges.csv"]),
+        "latitude_deg,longitude_deg\n-0.50,116.50\n-0.40,116.50\n"),
+     "{S}/centreline.csv; chainage in grid metres of EPSG:32750: the centreline does not reach the survey: 100% of "
+     "the soundings lie beyond its ends or more than qc.max_offset_m = 2000 m from it; check the file and its CRS, "
+     "or omit centreline.file to fit one from the track"),
+    ("tide-tables-missing-index", lambda f: (f / "tide_tables" / "gauges.csv").unlink(),
+     "{S}/tide_tables: no gauges.csv (a tide-table directory needs an index of gauges)"),
     ("tide-table-bad-kind", lambda f: (f / "tide_tables" / "Kuala.csv").write_text(
-        "time_utc,kind,height_m\n2026-03-13T20:00Z,HIGH,2.5\n2026-03-14T02:00Z,LW,0.4\n"), ["Kuala.csv", "HW or LW"]),
+        "time_utc,kind,height_m\n2026-03-13T20:00Z,HIGH,2.5\n2026-03-14T02:00Z,LW,0.4\n"),
+     "{S}/tide_tables/Kuala.csv:2: kind 'HIGH' is not HW or LW (or LW1, AG, LW2 for a double low water with its "
+     "agger)"),
     ("tide-tables-other-day", lambda f: [(p.write_text(p.read_text().replace("2026-03-1", "2025-03-1")))
                                          for p in (f / "tide_tables").glob("*.csv") if p.name != "gauges.csv"],
-     ["tide tables cover", "2025-03", "survey runs"]),
+     "{S}/tide_tables: the tide tables cover 2025-03-13T01:58 – 2025-03-14T19:04 UTC but the survey runs "
+     "2026-03-13T22:30 – 2026-03-13T23:16 UTC; 100% of the soundings have no tide. Use tables for the survey day"),
 ]
 
 
-@pytest.mark.parametrize("name, breaker, fragments", CASES, ids=[c[0] for c in CASES])
-def test_bad_input_gives_one_clear_line(survey, capsys, name, breaker, fragments):
-    """The broken survey exits 2 with one line on stderr that names what is wrong; never a traceback."""
+def _pattern(message: str, folder) -> str:
+    """The regular expression of a CASES message for the survey in ``folder``."""
+    parts = [re.escape(p).replace(re.escape("{S}"), re.escape(str(folder))) for p in message.split("…")]
+    return "riverdepth: error: " + ".+?".join(parts) + "\n"
+
+
+@pytest.mark.parametrize("name, breaker, message", CASES, ids=[c[0] for c in CASES])
+def test_bad_input_gives_one_clear_line(survey, capsys, name, breaker, message):
+    """The broken survey exits 2 with exactly its one line on stderr, naming the file (and key) that is wrong and
+    what is expected; never a traceback, nothing on stdout, no products."""
     breaker(survey)
     code = main(["process", str(survey / "survey.toml"), "-o", str(survey / "out"), "-q"])
-    err = capsys.readouterr().err
-    assert code == 2, err
-    assert "Traceback" not in err and err.count("\n") == 1, err
-    assert err.startswith("riverdepth: error: ")
-    for fragment in fragments:
-        assert fragment in err, (fragment, err)
+    captured = capsys.readouterr()
+    assert code == 2, captured.err
+    assert re.fullmatch(_pattern(message, survey), captured.err), captured.err
+    assert captured.out == "" and not (survey / "out").exists()
 
 
-def test_at_least_25_cases():
-    """The suite covers at least 25 distinct mistakes."""
-    assert len({c[0] for c in CASES}) >= 25
+def test_every_mistake_has_its_own_message():
+    """No two cases share a message: each mistake is named for what it is, not by a catch-all."""
+    assert len({c[0] for c in CASES}) == len(CASES)
+    assert len({c[2] for c in CASES}) == len(CASES)
 
 
-def test_existing_outputs_are_kept(survey, capsys):
-    """Refusing to overwrite leaves yesterday's products byte-identical."""
-    assert main(["process", str(survey / "survey.toml"), "-o", str(survey / "out"), "-q"]) == 0
-    before = (survey / "out" / "summary.json").read_bytes()
-    assert main(["process", str(survey / "survey.toml"), "-o", str(survey / "out"), "-q"]) == 2
-    assert "--overwrite" in capsys.readouterr().err
-    assert (survey / "out" / "summary.json").read_bytes() == before
+def test_valid_survey_processes(survey, capsys):
+    """The unbroken survey processes: exit 0, nothing on stderr, every ping of the day accounted for."""
+    code = main(["process", str(survey / "survey.toml"), "-o", str(survey / "out"), "-q", "--products", "summary"])
+    assert code == 0 and capsys.readouterr().err == ""
+    summary = json.loads((survey / "out" / "summary.json").read_text())
+    truth_rows = sum(1 for _ in open(survey / "truth" / "pings.csv")) - 1
+    assert summary["pings"]["total"] == truth_rows and summary["pings"]["reconciles"]
+    assert sorted(p.name for p in (survey / "out").iterdir()) == ["summary.json"]
+
+
+def test_existing_outputs_are_kept(short_products, tmp_path, capsys):
+    """Refusing to overwrite leaves yesterday's products byte-identical (a copy of conftest.py's processed short
+    day: every product)."""
+    folder = tmp_path / "day"
+    shutil.copytree(short_products.folder, folder)
+    out = folder / "out"
+    before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert len(before) > 15
+    assert main(["process", str(folder / "survey.toml"), "-o", str(out), "-q"]) == 2
+    assert capsys.readouterr().err == (f"riverdepth: error: {out}: already holds survey.gpkg, bed_surface.tif, "
+                                       "nearest_approach.csv, profile.csv, profile.png, figures, report.html, "
+                                       "summary.json; pass --overwrite to replace them or choose another -o folder\n")
+    assert {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()} == before

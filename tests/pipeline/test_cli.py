@@ -4,33 +4,49 @@ from __future__ import annotations
 
 import json
 
+import pandas as pd
+import pyogrio
 import pytest
 
 from riverdepth.cli import main
+from riverdepth.config import load_config
+from riverdepth.io.tides import read_tide_tables
+from tests.images import ink, png_size
 from tests.paths import SHARED_DATA
 
-SHARED = SHARED_DATA
 
-
-@pytest.fixture(scope="module")
-def demo(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("cli") / "demo-survey"
-    assert main(["demo", str(folder), "-q"]) == 0
-    return folder
+@pytest.fixture
+def demo(demo_survey):
+    """The folder `riverdepth demo` wrote (conftest.py: run once for the session, exit code 0); read-only."""
+    return demo_survey
 
 
 def test_demo_writes_inputs_and_products(demo):
-    """`riverdepth demo` writes raw logs, tide tables, survey.toml and all products, meeting the accuracy targets."""
-    for rel in ("survey.toml", "raw/sounder.log", "raw/gnss_port.pos", "raw/nav.nmea", "tide_tables/gauges.csv",
-                "out/survey.gpkg", "out/profile.csv", "out/profile.png", "out/summary.json"):
-        assert (demo / rel).is_file(), rel
+    """`riverdepth demo` writes raw logs, tide tables, survey.toml and all products, meeting the accuracy targets;
+    the products are those of the inputs it wrote."""
+    cfg = load_config(demo / "survey.toml")  # every file it names exists
+    assert cfg["sounder"]["log"] == demo / "raw" / "sounder.log" and cfg["tide"]["tables"] == demo / "tide_tables"
     s = json.loads((demo / "out" / "summary.json").read_text())
+    truth_rows = sum(1 for _ in open(demo / "truth" / "pings.csv")) - 1
+    snd = s["inputs"]["sounder"]
+    assert snd["file"] == str(demo / "raw" / "sounder.log") and snd["pings"] == snd["sentences"]["DPT"] == truth_rows
+    for side, key in (("port", "port_pos"), ("starboard", "starboard_pos")):
+        g = s["inputs"]["gnss"][side]
+        records = sum(1 for line in open(cfg["gnss"][key]) if not line.startswith("%"))
+        assert g["file"] == str(cfg["gnss"][key]) and g["epochs"] == records > 30000, side
+    tables = read_tide_tables(demo / "tide_tables")
+    assert [(g["name"], g["events"]) for g in s["gauges"]] == [(g.name, len(g.times)) for g in tables]
     t = s["truth"]
     assert t["bed_elevation"]["rms_m"] <= 1.2 * t["injected_vertical_noise_m"]["combined_m"]
     assert t["depth_cd"]["rms_m"] <= 0.15
     assert t["cross_section_chainage"]["max_abs_m"] <= 5.0
-    assert s["pings"]["total"] == s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"]
-    assert (demo / "out" / "profile.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert s["pings"]["total"] == s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"] == truth_rows
+    info = pyogrio.read_info(demo / "out" / "survey.gpkg", layer="soundings")
+    assert info["features"] == s["pings"]["soundings_layer"] and info["crs"] == s["crs"]
+    profile = pd.read_csv(demo / "out" / "profile.csv")
+    assert sorted(profile["pass"].unique()) == sorted(s["passes"])
+    assert profile.chainage_m.min() < 1000 and profile.chainage_m.max() > 53000  # the whole river, both ways
+    assert png_size(demo / "out" / "profile.png") == (1560, 1170) and ink(demo / "out" / "profile.png") > 0.03
 
 
 def test_demo_refuses_to_overwrite(demo, capsys):
@@ -74,7 +90,7 @@ def test_inspect_json_on_the_demo_sounder_log(demo, capsys):
                                             ("sounder.log", 0, 122)])
 def test_inspect_json_on_real_logs(name, dpt, dbt, capsys):
     """The real logs in ../shared/data/nmea: depth sentence counts (grep -c 'DPT,' / 'DBT,') via the CLI."""
-    path = SHARED / "nmea" / name
+    path = SHARED_DATA / "nmea" / name
     if not path.exists():
         pytest.skip("../shared/data is absent")
     assert main(["inspect", str(path), "--json"]) == 0

@@ -3,20 +3,30 @@ truncated last line) processes to completion; the filters are scored against the
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
-from riverdepth.pipeline import process
-from riverdepth.sim import SimConfig, simulate_day
-
-SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
-             idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+from riverdepth.products.writer import FIGURES, PRODUCTS
+from tests.images import ink, png_size
 
 
-@pytest.fixture(scope="module")
-def messy(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("messy")
-    simulate_day(folder, SimConfig.messy(**SHORT))
-    return folder, process(folder / "survey.toml", folder / "out")
+@pytest.fixture
+def messy(messy_products):
+    """The messy short day (tests/days.py MESSY_SHORT) processed with every product, once for the session:
+    (out, result)."""
+    return messy_products.out, messy_products.result
+
+
+def test_every_product_is_written_on_a_messy_day(messy):
+    """All products are written, every figure among them (a figure that fails is only warned about) and drawn on."""
+    out, result = messy
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["products"] == {key: str(out / name) for key, name in PRODUCTS.items()}
+    assert summary["figures"] == {key: f"figures/{name}" for key, name in FIGURES.items()}
+    for rel in summary["figures"].values():
+        assert png_size(out / rel)[0] > 1000 and ink(out / rel) > 0.03, rel
+    assert summary["pings"] == result.summary["pings"]
 
 
 def test_filters_catch_bad_soundings_and_spare_good_ones(messy):

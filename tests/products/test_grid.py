@@ -13,6 +13,8 @@ from riverdepth.errors import ConfigError
 from riverdepth.products.grid import (
     COVERAGE_INTERPOLATED, COVERAGE_SURVEYED, GridParams, Variogram, contour_lines, cross_section_lines, decimate,
     fit_variogram, grid_soundings, krige)
+from riverdepth.sim import River
+from tests.days import SHORT
 
 CRS = "EPSG:32750"
 
@@ -150,21 +152,11 @@ def test_params_are_validated():
         GridParams(extent="river")
 
 
-def test_simulated_day_against_the_true_bed():
+def test_simulated_day_against_the_true_bed(short_products):
     """Short simulated day (8 km, a 2-min GNSS outage): the gridded depth below CD is within 0.25 m RMS of
     the simulator's bed in the surveyed corridor, and better than isotropic kriging of the same soundings."""
-    import tempfile
-    from pathlib import Path
-
-    from riverdepth.pipeline import process
-    from riverdepth.sim import River, SimConfig, simulate_day
-
-    cfg = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
-                    idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
-    with tempfile.TemporaryDirectory() as tmp:
-        simulate_day(Path(tmp), cfg)
-        res = process(Path(tmp) / "survey.toml")
-    river = River(cfg)
+    res = short_products.result  # conftest.py: the short day processed once for the session
+    river = River(SHORT)
     rms = {}
     for key, kw in {"channel": {}, "xy": {"coords": "xy"}, "nearest": {"coords": "xy", "per_pass": False}}.items():
         g = grid_soundings(res.soundings, res.centreline, res.crs, **kw)

@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
-import warnings
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -13,35 +10,23 @@ import pytest
 
 from riverdepth.errors import ConfigError
 from riverdepth.io.nmea import read_nmea
-from riverdepth.sim.config import MESSY
 from riverdepth.sim import SimConfig, simulate_day, vessel_to_enu
+from tests.days import MESSY_SHORT, SHORT, digest
 
-# the short day of tests/test_pipeline.py: ~1.3 h near the mouth, a stop, a base outage
-SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
-                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
-MESSY_SHORT = SHORT.replace(**{**MESSY, "outage_minutes": 3.0})  # the messy knobs; an outage that fits
+# SHORT and MESSY_SHORT (tests/days.py): the short day of the pipeline tests, and the same with the messy knobs.
 # sha256 over (relative path, bytes) of every file SHORT writes, recorded before the messy knobs existed;
 # an intended change to the default day must update it
 SHORT_DIGEST = "ea9988bd65e5fa2c8f24236db9b1eae049a0d76d17a28302a258af5befe44cc4"
 
 
-def _digest(folder: Path) -> str:
-    h = hashlib.sha256()
-    for p in sorted(folder.rglob("*")):
-        if p.is_file():
-            h.update(str(p.relative_to(folder)).encode())
-            h.update(p.read_bytes())
-    return h.hexdigest()
+@pytest.fixture
+def messy(messy_sim):
+    return messy_sim
 
 
 @pytest.fixture(scope="module")
-def messy(tmp_path_factory):
-    return simulate_day(tmp_path_factory.mktemp("messy"), MESSY_SHORT)
-
-
-@pytest.fixture(scope="module")
-def truth(messy):
-    return pd.read_csv(messy.paths["pings"]), json.loads(messy.paths["truth_json"].read_text())
+def truth(messy_sim):
+    return pd.read_csv(messy_sim.paths["pings"]), json.loads(messy_sim.paths["truth_json"].read_text())
 
 
 def _dpt_records(path):
@@ -63,11 +48,10 @@ def _pos(path):
     return t, df
 
 
-def test_default_day_is_byte_identical(tmp_path):
+def test_default_day_is_byte_identical(short_day):
     """With the messy knobs off the simulator writes exactly the bytes it wrote before they existed."""
     assert not SHORT.is_messy and MESSY_SHORT.is_messy
-    simulate_day(tmp_path, SHORT)
-    assert _digest(tmp_path) == SHORT_DIGEST
+    assert digest(short_day) == SHORT_DIGEST
 
 
 def test_messy_constructor_and_knob_checks():
@@ -81,9 +65,9 @@ def test_messy_constructor_and_knob_checks():
             SimConfig.messy(**bad)
 
 
-def test_one_injection_changes_only_its_own_lines(tmp_path):
+def test_one_injection_changes_only_its_own_lines(short_sim, tmp_path):
     """Spikes alone: GNSS files and truth positions identical to the default day; only spike pings' depths differ."""
-    base = simulate_day(tmp_path / "base", SHORT)
+    base = short_sim
     spiky = simulate_day(tmp_path / "spiky", SHORT.replace(spike_fraction=0.01))
     for key in ("port_pos", "stbd_pos", "nmea", "centreline"):
         assert base.paths[key].read_bytes() == spiky.paths[key].read_bytes(), key
@@ -182,13 +166,9 @@ def test_clock_jump_and_duplicated_stamps(messy, truth):
     assert set(pings.status.to_numpy()[dup]) == {"duplicate_time"}
 
 
-def test_messy_day_processes_to_completion(messy, truth):
+def test_messy_day_processes_to_completion(messy_products, truth):
     """The pipeline takes the messy day end to end and still accounts for every ping."""
-    from riverdepth.pipeline import process
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        res = process(messy.paths["survey"])
+    res = messy_products.result
     s = res.summary["pings"]
     assert s["total"] == len(truth[0]) and s["soundings_layer"] + s["rejected_layer"] == s["total"]
     assert res.summary["inputs"]["sounder"]["lines_reconcile"]

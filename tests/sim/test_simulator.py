@@ -13,25 +13,25 @@ from riverdepth.errors import ConfigError
 from riverdepth.io.nmea import checksum
 from riverdepth.io.tides import read_tide_tables
 from riverdepth.sim import River, SimConfig, simulate_day, vessel_to_enu
+from tests.days import SHORT
 
-# a ~1 h day in the rough reach near the mouth: downstream km 7 → 1 with a 5 min stop, back up to km 7
-SHORT = SimConfig(start_km=7.0, turn_km=1.0, end_km=7.0, stop_km=3.0, stop_minutes=5.0,
-                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5)
+# conftest.py's session days: the short day (SHORT of tests/days.py, ~1.3 h in the rough reach near the mouth:
+# downstream km 8 → 1 with a 5-min stop and a 2-min base outage, back up to km 8) and the full default day.
+
+
+@pytest.fixture
+def short(short_sim):
+    return short_sim
+
+
+@pytest.fixture
+def full(full_sim):
+    return full_sim
 
 
 @pytest.fixture(scope="module")
-def short(tmp_path_factory):
-    return simulate_day(tmp_path_factory.mktemp("short"), SHORT)
-
-
-@pytest.fixture(scope="module")
-def full(tmp_path_factory):
-    return simulate_day(tmp_path_factory.mktemp("full"))
-
-
-@pytest.fixture(scope="module")
-def full_pings(full):
-    return pd.read_csv(full.paths["pings"])
+def full_pings(full_sim):
+    return pd.read_csv(full_sim.paths["pings"])
 
 
 def _read_pos(path):
@@ -382,7 +382,7 @@ def test_survey_toml_and_truth_json(short):
     assert truth["seed"] == 2026 and truth["crs"] == "EPSG:32750" and truth["river_length_m"] == 55000.0
     assert truth["sounder"]["latency_s"] == 0.35 and truth["vessel"]["squat_coefficient"] == 0.006
     assert [g["chainage_m"] for g in truth["gauges"]] == [500.0, 17000.0, 34000.0, 52000.0]
-    assert truth["base_outage"]["gap_s"] == 600.0
+    assert truth["base_outage"]["gap_s"] == SHORT.outage_minutes * 60 == 120.0
     assert sum(truth["counts"][k] for k in ("good", "dropout", "second_echo")) == truth["counts"]["pings"]
     assert not list(short.outdir.rglob(".*tmp-*"))  # atomic writes left no temporaries
 

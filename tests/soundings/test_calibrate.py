@@ -11,12 +11,11 @@ from riverdepth.soundings import calibrate, qc
 from riverdepth.config import load_config
 from riverdepth.errors import ConfigError
 from riverdepth.pipeline import process
-from riverdepth.sim import SimConfig, simulate_day
+from riverdepth.sim import simulate_day
+from tests.days import SHORT
 
 T0 = np.datetime64("2026-03-14T00:00", "ns")
-# ~1.3 h near the mouth: waves (heave 0.15 m) and a sloping, duned bed; sounder latency 0.35 s
-SHORT = SimConfig(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0,
-                  idle_start_s=60.0, idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+# SHORT (tests/days.py), ~1.3 h near the mouth: waves (heave 0.15 m) and a sloping, duned bed; sounder latency 0.35 s
 # the effective latency of the simulated logger: 0.35 s plus the mean of its 0–5 ms jitter
 TRUE_LATENCY = SHORT.sounder_latency_s + SHORT.sounder_jitter_s / 2
 
@@ -116,28 +115,23 @@ def test_latency_from_passes_synthetic():
                                    passes=passes, method="passes")
 
 
+def _usable(result):
+    s = result.soundings
+    return s, (s.qc_flags.to_numpy() & qc.REJECTING) == 0
+
+
 def _process_with_latency(folder, latency):
     cfg = load_config(folder / "survey.toml")
     cfg["sounder"]["latency_s"] = latency
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        r = process(cfg)
-    s = r.soundings
-    usable = (s.qc_flags.to_numpy() & qc.REJECTING) == 0
-    return s, usable
-
-
-@pytest.fixture(scope="module")
-def short_day(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("lat")
-    simulate_day(folder, SHORT)
-    return folder
+        return _usable(process(cfg))
 
 
 @pytest.mark.parametrize("configured", [0.05, 0.65])
-def test_latency_recovered_on_the_simulator(short_day, configured):
+def test_latency_recovered_on_the_simulator(short_with_latency, configured):
     """A sim processed with sounder.latency_s wrong by ∓0.3 s: the estimate gives back the true 0.35 s ± 0.05 s."""
-    s, usable = _process_with_latency(short_day, configured)
+    s, usable = _usable(short_with_latency(configured))
     est = calibrate.estimate_latency(s.time, s.depth_raw_m, s.transducer_height_m, usable=usable,
                                      chainage=s.chainage_m, offset=s.offset_m, passes=s["pass"])
     assert est.method == "heave"   # the two passes run on separate lines

@@ -9,6 +9,7 @@ import pytest
 
 from riverdepth.cli import main
 from riverdepth.tide import load_tide_source
+from tests.images import ink, saved_from
 from tests.paths import REPO
 
 ROOT = REPO
@@ -80,15 +81,41 @@ def test_series_to_stdout_and_file(capsys, tmp_path):
     assert rc == 2 and "not a duration" in err
 
 
-def test_plot_writes_a_png(capsys, tmp_path):
-    """tide plot draws the gauges' day (and a chainage) into a PNG; it refuses to overwrite without --overwrite."""
+def test_plot_draws_the_gauges_and_places(capsys, tmp_path, drawn_figures):
+    """tide plot draws each gauge's curve over the UTC day of the tables (every 5 min), its high/low waters, and the
+    level at each --chainage-km, into a PNG of that figure; it refuses to overwrite without --overwrite."""
+    import matplotlib.dates as mdates
+
     out_png = tmp_path / "tide.png"
     rc, out, _ = run(capsys, "tide", "plot", MAHAKAM, "--chainage-km", "20", "--chainage-km", "50", "-o", out_png)
-    assert rc == 0 and out_png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out_png.stat().st_size > 20_000
+    assert rc == 0 and out.strip() == f"wrote {out_png}"
+    (fig,) = drawn_figures
+    assert saved_from(out_png, fig, 120) and ink(out_png) > 0.03
+    src = load_tide_source(MAHAKAM)
+    t = np.datetime64("2006-08-02T00:00", "ns") + np.arange(0, 24 * 60 + 1, 5).astype("timedelta64[m]")
+    ax = fig.axes[0]
+    curves = [ln for ln in ax.lines if ln.get_linestyle() == "-" and ln.get_marker() == "None"]
+    assert [ln.get_label() for ln in curves] == [f"{g.name} (tables, {c / 1000:.1f} km)"
+                                                 for g, c in zip(src.sources, src.chainages_m)]
+    for ln, g in zip(curves, src.sources):
+        x = np.array(mdates.date2num(ln.get_xdata()))
+        np.testing.assert_allclose(x, mdates.date2num(t), atol=1e-9)
+        np.testing.assert_allclose(ln.get_ydata(), g.level(t), atol=1e-9)
+    extremes = [ln for ln in ax.lines if ln.get_marker() == "o"]
+    assert len(extremes) == len(src.sources)
+    for ln, g in zip(extremes, src.sources):
+        te, he, _ = g.extremes(t[0], t[-1])
+        assert len(te) >= 3 and np.allclose(ln.get_ydata(), he)
+    places = [ln for ln in ax.lines if ln.get_linestyle() == "--"]
+    assert [ln.get_label() for ln in places] == ["at chainage 20.000 km", "at chainage 50.000 km"]
+    for ln, km in zip(places, (20.0, 50.0)):
+        np.testing.assert_allclose(ln.get_ydata(), src.level(km * 1000.0, t).level_m, atol=1e-9)
     rc, _, err = run(capsys, "tide", "plot", MAHAKAM, "-o", out_png)
-    assert rc == 2 and "exists" in err
+    assert rc == 2 and err == f"riverdepth: error: {out_png}: exists; pass --overwrite to replace it\n"
     rc, _, _ = run(capsys, "tide", "plot", VLISSINGEN, "--date", "2019-09-02", "-o", out_png, "--overwrite")
     assert rc == 0
+    fig = drawn_figures[-1]
+    assert saved_from(out_png, fig, 120) and fig.axes[0].get_xlabel() == "2019-09-02 (UTC)"
 
 
 def test_tide_without_subcommand_prints_help(capsys):

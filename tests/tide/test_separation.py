@@ -8,10 +8,7 @@ import pytest
 from riverdepth.errors import ConfigError, InputFormatError
 from riverdepth.pipeline import process
 from riverdepth.tide.separation import build_separation, read_separation
-from riverdepth.sim import SimConfig, simulate_day
-
-SHORT = dict(start_km=8.0, turn_km=1.0, end_km=8.0, stop_km=4.0, stop_minutes=5.0, idle_start_s=60.0,
-             idle_end_s=60.0, outage_start_km=6.5, outage_minutes=2.0)
+from tests.days import survey_toml_elsewhere
 
 
 def test_model_averages_passes_and_round_trips(tmp_path):
@@ -38,39 +35,26 @@ def test_bad_model_file(tmp_path):
         read_separation(tmp_path / "bad.csv")
 
 
-@pytest.fixture(scope="module")
-def two_days(tmp_path_factory):
-    """An earlier day (other tide phase) and the survey day, both processed with tide tables."""
-    root = tmp_path_factory.mktemp("sep")
-    simulate_day(root / "earlier", SimConfig(seed=7, start_utc="2026-03-12T16:10:00", **SHORT))
-    simulate_day(root / "today", SimConfig(**SHORT))
-    process(root / "earlier" / "survey.toml", root / "earlier" / "out")
-    return root
-
-
-def test_gnss_reduction_agrees_with_tables_within_uncertainty(two_days):
-    """Today reduced by GNSS + the earlier day's CD model: agrees with the tables within 2σ, and with truth."""
-    model = two_days / "earlier" / "out" / "cd_separation.csv"
-    assert model.exists()
-    toml = two_days / "today" / "survey.toml"
-    text = toml.read_text().replace('beyond_gauges = "hold"',
-                                    f'beyond_gauges = "hold"\nmode = "gnss"\nseparation_model = "{model}"')
-    gnss_toml = toml.with_name("survey_gnss.toml")
-    gnss_toml.write_text(text)
-    res = process(gnss_toml)
+def test_gnss_reduction_agrees_with_tables_within_uncertainty(earlier_cd_model, short_day, tmp_path):
+    """Today (the short day) reduced by GNSS + the earlier day's CD model (other tide phase, other noise; conftest's
+    earlier_cd_model): agrees with the tables within 2σ, and with truth."""
+    model = read_separation(earlier_cd_model)
+    # 500-m bins over the reach both days ran (km 1–8), every one with a CD height
+    assert model.chainage_m[0] <= 1000.0 and model.chainage_m[-1] >= 7500.0 and np.isfinite(model.cd_height_m).all()
+    toml = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"\n'
+                                                       f'separation_model = "{earlier_cd_model}"'))
+    res = process(toml)
     comp = res.summary["reduction_comparison"]
     assert comp["n"] > 10000
     assert comp["within_2_sigma"] >= 0.95
     assert abs(comp["mean_m"]) <= 2 * comp["combined_sigma_mean_m"]
     truth = res.summary["truth"]
     assert truth["depth_cd"]["rms_m"] <= 0.15
-    assert res.summary["tide"]["mode"] == "gnss"
+    assert res.summary["tide"]["mode"] == "gnss" and res.summary["tide"]["source"] == str(earlier_cd_model)
 
 
-def test_gnss_mode_needs_a_model(two_days):
+def test_gnss_mode_needs_a_model(short_day, tmp_path):
     """mode = 'gnss' without separation_model is refused with what to do."""
-    toml = two_days / "today" / "survey.toml"
-    bad = toml.with_name("survey_bad.toml")
-    bad.write_text(toml.read_text().replace('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'))
-    with pytest.raises(ConfigError, match="separation_model"):
+    bad = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'))
+    with pytest.raises(ConfigError, match="separation_model.*cd_separation.csv written by `riverdepth process`"):
         process(bad)

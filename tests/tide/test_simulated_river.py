@@ -9,13 +9,13 @@ import pandas as pd
 import pytest
 
 from riverdepth.io.tides import read_series_file, read_tide_tables
-from riverdepth.sim import SimConfig, simulate_day
 from riverdepth.tide import RiverTide, SeriesSource, ShapeSource, TableSource, learn_shape
 
 
 @pytest.fixture(scope="module")
-def day(tmp_path_factory):
-    res = simulate_day(tmp_path_factory.mktemp("simday"), SimConfig())
+def day(full_sim):
+    """The full default day (conftest.py, simulated once for the session): result, chainage, time, true tide."""
+    res = full_sim
     pings = pd.read_csv(res.paths["pings"])
     t = pd.to_datetime(pings.time_utc, utc=True).dt.tz_localize(None).to_numpy("datetime64[ns]")
     chain = {g["name"]: g["chainage_m"] for g in res.stats["gauges"]}
