@@ -83,7 +83,7 @@ def test_inspect_json_on_the_demo_sounder_log(demo, capsys):
     report = json.loads(capsys.readouterr().out)
     truth_rows = sum(1 for _ in open(demo / "truth" / "pings.csv")) - 1
     assert report["sentences"]["DPT"]["count"] == report["sentences"]["DBT"]["count"] == truth_rows
-    assert isinstance(report["anomalies"], list)
+    assert report["anomalies"] == []  # the simulated logger is clean
 
 
 @pytest.mark.parametrize("name, dpt, dbt", [("bundg_zeus_9.log", 149, 148), ("gofree-merrimac.log", 142, 142),

@@ -162,7 +162,8 @@ def test_write_report_atomic(tmp_path):
     out = tmp_path / "report.html"
     write_report(tmp_path, SUMMARY, out)
     write_report(tmp_path, {**SUMMARY, "survey": "again"}, out)
-    assert "again" in out.read_text() and not list(tmp_path.glob(".*tmp-*"))
+    assert out.read_text() == render_report(tmp_path, {**SUMMARY, "survey": "again"})
+    assert [p.name for p in tmp_path.iterdir()] == ["report.html"]
 
 
 #: what the report says in place of each section when the summary lacks it

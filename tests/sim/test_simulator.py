@@ -375,9 +375,12 @@ def test_survey_toml_and_truth_json(short):
     assert cfg["sounder"] == {"log": "raw/sounder.log", "latency_s": 0.35, "sentence": "DPT"}
     assert cfg["vessel"]["port_antenna"] == [0.0, -1.2, -2.8] and cfg["vessel"]["transducer"] == [1.0, 0.3, 0.6]
     assert cfg["vessel"]["squat_coefficient"] == 0.006 and cfg["tide"]["beyond_gauges"] == "hold"
-    for rel in (cfg["gnss"]["port_pos"], cfg["gnss"]["starboard_pos"], cfg["gnss"]["nmea"], cfg["sounder"]["log"],
-                cfg["centreline"]["file"], cfg["tide"]["tables"], cfg["truth"]["dir"]):
-        assert (short.outdir / rel).exists(), rel
+    named = {"port_pos": cfg["gnss"]["port_pos"], "stbd_pos": cfg["gnss"]["starboard_pos"], "nmea": cfg["gnss"]["nmea"],
+             "sounder": cfg["sounder"]["log"], "centreline": cfg["centreline"]["file"],
+             "tide_tables": cfg["tide"]["tables"], "pings": cfg["truth"]["dir"] + "/pings.csv"}
+    for role, rel in named.items():  # the files the simulator wrote for those roles, relative to survey.toml
+        assert short.outdir / rel == short.paths[role], role
+        assert short.paths[role].is_file() or role == "tide_tables" and (short.paths[role] / "gauges.csv").is_file()
     truth = json.loads(short.paths["truth_json"].read_text())
     assert truth["seed"] == 2026 and truth["crs"] == "EPSG:32750" and truth["river_length_m"] == 55000.0
     assert truth["sounder"]["latency_s"] == 0.35 and truth["vessel"]["squat_coefficient"] == 0.006

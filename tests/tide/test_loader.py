@@ -192,11 +192,16 @@ def test_series_csv_round_trip(tmp_path):
 
 
 def test_shipped_examples_load():
-    """tide_tables/: the Mahakam and Vlissingen examples load, with their READMEs and the Mahakam centreline."""
+    """tide_tables/: the Mahakam and Vlissingen examples load, with the Mahakam centreline, and each README names every
+    file of its folder and shows a `riverdepth tide level` command on it."""
     mk = load_tide_source(ROOT / "tide_tables" / "mahakam_2006-08-02")
     assert [g.name for g in mk.gauges] == ["MuaraPegah", "TanjungDewa", "Samarinda"]
     assert mk.centreline is not None and mk.centreline.x.size == 37
     vl = load_tide_source(ROOT / "tide_tables" / "vlissingen_2019")
     assert vl.sources[0].method == "shape" and vl.sources[0].times.size == 1411
     for d in ("mahakam_2006-08-02", "vlissingen_2019"):
-        assert (ROOT / "tide_tables" / d / "README.md").exists()
+        folder = ROOT / "tide_tables" / d
+        readme = (folder / "README.md").read_text()
+        files = sorted(p.name for p in folder.iterdir() if p.name != "README.md")
+        assert len(files) >= 3 and all(f"`{name}`" in readme for name in files), (d, files)  # every file documented
+        assert f"riverdepth tide level tide_tables/{d}" in readme  # and how to use the folder
