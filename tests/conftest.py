@@ -112,9 +112,11 @@ def short_products(tmp_path_factory, short_day):
     name, chainage = LANDMARK
     river = River(SHORT)
     lon, lat = river.projector.inverse(*river.to_xy(chainage, 0.0))
-    (folder / "landmarks.csv").write_text(f"name,latitude_deg,longitude_deg,kind\n{name},{lat:.8f},{lon:.8f},bridge pier\n")
+    (folder / "landmarks.csv").write_text("name,latitude_deg,longitude_deg,kind\n"
+                                          f"{name},{lat:.8f},{lon:.8f},bridge pier\n")
+    sections = ", ".join(f"{c:g}" for c in CROSS_SECTIONS_M)
     with open(folder / "survey.toml", "a") as fh:
-        fh.write(f'\n[products]\nlandmarks = "landmarks.csv"\ncross_sections_m = [{", ".join(f"{c:g}" for c in CROSS_SECTIONS_M)}]\n')
+        fh.write(f'\n[products]\nlandmarks = "landmarks.csv"\ncross_sections_m = [{sections}]\n')
     yield from _processed(folder, folder / "out", "processed short day")
 
 

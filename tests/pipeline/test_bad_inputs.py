@@ -41,7 +41,8 @@ CASES = [
     ("missing-toml", lambda f: (f / "survey.toml").unlink(),
      "{S}/survey.toml: no such survey file (create one like demo-survey/survey.toml written by `riverdepth demo`)"),
     ("binary-toml", lambda f: _garbage(f / "survey.toml"), "{S}/survey.toml: not a text file (expected TOML)"),
-    ("toml-syntax", lambda f: _edit(f, "[survey]", "[survey"), "{S}/survey.toml: not valid TOML (… (at line 2, column 8))"),
+    ("toml-syntax", lambda f: _edit(f, "[survey]", "[survey"),
+     "{S}/survey.toml: not valid TOML (… (at line 2, column 8))"),
     ("unknown-section", lambda f: _edit(f, "[survey]", "[surveyy]\n[survey]"),
      "{S}/survey.toml: unknown section [surveyy] (known: survey, gnss, sounder, vessel, centreline, tide, qc, truth, "
      "products)"),

@@ -253,7 +253,8 @@ def test_along_river_and_tide_figures(day, tmp_path, drawn_figures):
     assert as_ns(extreme.get_xdata())[0] == gauge.times[1] and extreme.get_ydata()[0] == 1.2
     closest = lines(ax, marker="D")
     assert [as_ns(ln.get_xdata())[0] for ln in closest] == list(approach.time_utc.to_numpy("datetime64[ns]"))
-    np.testing.assert_allclose([ln.get_ydata()[0] for ln in closest], level(approach.time_utc.to_numpy("datetime64[ns]")))
+    np.testing.assert_allclose([ln.get_ydata()[0] for ln in closest],
+                               level(approach.time_utc.to_numpy("datetime64[ns]")))
     notes = [s for s in texts(ax) if s.startswith("pass ")]
     assert [s.split(", tide")[0] for s in notes] == ["pass 1: 00:08 UTC, 70 m off", "pass 2: 00:30 UTC, 30 m off"]
     assert ax.get_ylabel() == "G1\n(m above CD)"

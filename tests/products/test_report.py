@@ -295,7 +295,8 @@ def test_report_of_a_processed_day_states_its_summary(short_products):
 
     # provenance and figures
     hashes = s["provenance"]["input_sha256"]
-    assert {row["input"]: row["SHA-256"] for row in r.rows("provenance")} == {k: v[:16] + "…" for k, v in hashes.items()}
+    shown = {row["input"]: row["SHA-256"] for row in r.rows("provenance")}
+    assert shown == {k: v[:16] + "…" for k, v in hashes.items()} and len(shown) >= 11
     embedded = {alt: src for sec in r.sections.values() for alt, src in sec["imgs"].items()}
     assert set(embedded) == set(s["figures"]) | {"profile"}
     for alt, src in embedded.items():

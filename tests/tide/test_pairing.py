@@ -170,8 +170,6 @@ def test_no_main_events_or_no_overlap_gives_no_pairs():
 
 def test_pairing_of_real_mahakam_tables():
     """Mahakam 2006-08-02 (shipped example): every HW and LW pairs between neighbours, contiguous."""
-    from pathlib import Path
-
     from riverdepth.tide import load_tide_source
 
     rt = load_tide_source(TIDE_TABLES / "mahakam_2006-08-02")

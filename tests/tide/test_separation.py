@@ -41,8 +41,8 @@ def test_gnss_reduction_agrees_with_tables_within_uncertainty(earlier_cd_model, 
     model = read_separation(earlier_cd_model)
     # 500-m bins over the reach both days ran (km 1–8), every one with a CD height
     assert model.chainage_m[0] <= 1000.0 and model.chainage_m[-1] >= 7500.0 and np.isfinite(model.cd_height_m).all()
-    toml = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"\n'
-                                                       f'separation_model = "{earlier_cd_model}"'))
+    gnss_mode = f'beyond_gauges = "hold"\nmode = "gnss"\nseparation_model = "{earlier_cd_model}"'
+    toml = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', gnss_mode))
     res = process(toml)
     comp = res.summary["reduction_comparison"]
     assert comp["n"] > 10000
@@ -55,6 +55,7 @@ def test_gnss_reduction_agrees_with_tables_within_uncertainty(earlier_cd_model, 
 
 def test_gnss_mode_needs_a_model(short_day, tmp_path):
     """mode = 'gnss' without separation_model is refused with what to do."""
-    bad = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', 'beyond_gauges = "hold"\nmode = "gnss"'))
+    no_model = 'beyond_gauges = "hold"\nmode = "gnss"'
+    bad = survey_toml_elsewhere(short_day, tmp_path, ('beyond_gauges = "hold"', no_model))
     with pytest.raises(ConfigError, match="separation_model.*cd_separation.csv written by `riverdepth process`"):
         process(bad)
