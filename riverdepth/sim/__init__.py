@@ -1,4 +1,6 @@
-"""Simulation of survey days with known truth (see :mod:`riverdepth.sim` for the public API)."""
+"""Simulated survey days with known truth, written as real raw formats: ``simulate_day(outdir, SimConfig())``
+writes a survey.toml, the raw GNSS (.pos, NMEA) and echo-sounder logs, tide tables and the truth of one day
+on a simulated tidal river; :mod:`riverdepth.sim.truth` scores a processed day against it."""
 
 from .boat import Track, vessel_to_enu
 from .config import SimConfig

@@ -10,6 +10,7 @@ import pytest
 from riverdepth.centreline.line import Centreline
 from riverdepth.cli import main
 from riverdepth.geodesy import Projector
+from tests.lines import line_of_heading
 from tests.paths import SHARED_DATA
 
 CRS = "EPSG:32750"
@@ -17,11 +18,7 @@ MAHAKAM = SHARED_DATA / "mahakam" / "centreline_points.csv"
 
 
 def truth_line():
-    s = np.arange(0.0, 9000.0, 10.0)
-    head = np.radians(300 + 35 * np.sin(2 * np.pi * s / 6000))
-    x = 510000.0 + np.concatenate(([0.0], np.cumsum(np.sin(head[:-1]) * 10.0)))
-    y = 9910000.0 + np.concatenate(([0.0], np.cumsum(np.cos(head[:-1]) * 10.0)))
-    return Centreline(x, y, CRS)
+    return line_of_heading(lambda s: 300 + 35 * np.sin(2 * np.pi * s / 6000), 8990.0, 10.0, 510000.0, 9910000.0)
 
 
 def write_track_csv(path, line, chain, off):

@@ -8,17 +8,9 @@ import pytest
 from riverdepth.centreline.line import Centreline
 from riverdepth.centreline.fit import split_passes
 from riverdepth.errors import CentrelineError
+from tests.lines import meander
 
 CRS = "EPSG:32750"
-
-
-def meander(s_max=12000.0, ds=5.0, x0=500000.0, y0=9900000.0):
-    """A meandering line whose heading is a sum of sinusoids of arc length (true centreline)."""
-    s = np.arange(0.0, s_max + ds, ds)
-    head = np.radians(30 + 40 * np.sin(2 * np.pi * s / 3000) + 20 * np.sin(2 * np.pi * s / 1300 + 1.0))
-    x = x0 + np.concatenate(([0.0], np.cumsum(np.sin(head[:-1]) * ds)))
-    y = y0 + np.concatenate(([0.0], np.cumsum(np.cos(head[:-1]) * ds)))
-    return Centreline(x, y, CRS, name="truth")
 
 
 def survey_track(truth, rng, c0=200.0, c1=11800.0, off=80.0, step=3.0):

@@ -13,6 +13,7 @@ from pyproj import Geod
 from riverdepth.centreline.line import Centreline
 from riverdepth.errors import CentrelineError, InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
+from tests.lines import meander
 from tests.paths import SHARED_DATA
 
 CRS = "EPSG:32750"
@@ -24,15 +25,6 @@ def straight(length=1000.0, nvert=5):
     """A line along +x from (0, 0), with ``nvert`` vertices."""
     x = np.linspace(0.0, length, nvert)
     return Centreline(x, np.zeros_like(x), CRS)
-
-
-def meander(s_max=12000.0, ds=5.0, x0=500000.0, y0=9900000.0):
-    """A meandering line whose heading is a sum of sinusoids of arc length (true centreline)."""
-    s = np.arange(0.0, s_max + ds, ds)
-    head = np.radians(30 + 40 * np.sin(2 * np.pi * s / 3000) + 20 * np.sin(2 * np.pi * s / 1300 + 1.0))
-    x = x0 + np.concatenate(([0.0], np.cumsum(np.sin(head[:-1]) * ds)))
-    y = y0 + np.concatenate(([0.0], np.cumsum(np.cos(head[:-1]) * ds)))
-    return Centreline(x, y, CRS, name="truth")
 
 
 # --- locate / point_at ---------------------------------------------------------------------------------

@@ -10,17 +10,14 @@ from riverdepth.errors import InputFileError, InputFormatError
 from riverdepth.geodesy import Projector
 from riverdepth.centreline.points import locate_points
 from riverdepth.io.vectors import read_points, read_track, write_centreline
+from tests.lines import line_of_heading
 
 CRS = "EPSG:32750"
 T0 = np.datetime64("2026-03-14T00:00:00", "ns")
 
 
 def truth_line():
-    s = np.arange(0.0, 8000.0, 10.0)
-    head = np.radians(300 + 30 * np.sin(2 * np.pi * s / 5000))
-    x = 510000.0 + np.concatenate(([0.0], np.cumsum(np.sin(head[:-1]) * 10.0)))
-    y = 9910000.0 + np.concatenate(([0.0], np.cumsum(np.cos(head[:-1]) * 10.0)))
-    return Centreline(x, y, CRS)
+    return line_of_heading(lambda s: 300 + 30 * np.sin(2 * np.pi * s / 5000), 7990.0, 10.0, 510000.0, 9910000.0)
 
 
 def lonlat(line, chain, off):

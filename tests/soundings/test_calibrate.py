@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
-from riverdepth.soundings import calibrate, qc
+from riverdepth.soundings import calibrate
 from riverdepth.config import load_config
 from riverdepth.errors import ConfigError
 from riverdepth.flags import REJECTING
