@@ -183,7 +183,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     if cfg.qc.estimate_latency:
         result.summary["sounder_latency"] = latency_check(cfg.sounder.latency_s, sound, flags, rejecting)
     if cfg.truth.dir is not None:
-        result.summary["truth"] = compare_with_truth(cfg.truth.dir, sound, flags, directions, rejecting)
+        result.summary["truth"] = compare_with_truth(cfg.truth.dir, sound, flags, directions)
 
     stage("products")
     result.summary["timings_s"] = stage.timings

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .flags import Flag, rejecting_flags
+from .flags import Flag
 from .soundings.profile import compare_reductions, finite_stat, pass_agreement
 from .soundings.tvu import tvu_components
 
@@ -51,7 +51,7 @@ def survey_summary(result, *, inputs: dict, directions: dict, gauges_left_out: l
             "total": int(len(sound)),
             "soundings_layer": in_layer,
             "rejected_layer": rejected,
-            "usable": int(((flags & rejecting_flags(cfg.ppk)) == 0).sum()),
+            "usable": int(good.sum()),
             "flagged": int((flags != 0).sum()),
             "per_flag": per_flag,
             # every sounder line in one bucket, every ping in exactly one layer, every unpositioned ping flagged

@@ -33,15 +33,15 @@ def _stats(err) -> dict:
             "std_m": round(float(err.std()), 4), "max_abs_m": round(float(np.abs(err).max()), 4)}
 
 
-def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict, rejecting: int) -> dict:
+def compare_with_truth(truth_dir, sound: pd.DataFrame, flags, directions: dict) -> dict:
     """Accuracy of bed elevation, depth below CD, tide, chainage and QC against the truth, over the soundings
-    without a ``rejecting`` flag (:func:`riverdepth.flags.rejecting_flags`)."""
+    the pipeline accepted (column ``accepted``)."""
     truth, meta = read_truth(truth_dir)
     if len(truth) != len(sound):
         raise InputFormatError(f"{truth_dir}: truth has {len(truth)} pings, the sounder log {len(sound)}")
     tr = truth.loc[sound.ping.to_numpy()]
     good_truth = (tr.status == "good").to_numpy()
-    accepted = (np.asarray(flags) & rejecting) == 0
+    accepted = sound.accepted.to_numpy(bool)
     use = accepted & good_truth
     out = {
         "bed_elevation": _stats(sound.bed_elevation_m.to_numpy()[use] - tr.bed_elevation_m.to_numpy()[use]),

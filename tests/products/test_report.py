@@ -302,3 +302,17 @@ def test_report_of_a_processed_day_states_its_summary(short_products):
     for alt, src in embedded.items():
         path = out / (s["figures"].get(alt) or "profile.png")
         assert base64.b64decode(src.split(",", 1)[1]) == path.read_bytes(), alt
+
+
+def test_report_labels_the_flags_as_the_pipeline_applied_them(messy_products):
+    """On a PPK day with single-point fixes (the messy day's base outage) the report says GNSS_SINGLE
+    excluded, as the pipeline's acceptance did, and every excluded flag's soundings are not accepted."""
+    r = Report((messy_products.out / "report.html").read_text(encoding="utf-8"))
+    effect = {row["flag"]: row["effect"] for row in r.rows("counts")}
+    s = messy_products.result.soundings
+    flags, accepted = s.qc_flags.to_numpy(), s.accepted.to_numpy(bool)
+    assert effect["GNSS_SINGLE"] == "excluded" and effect["GNSS_FLOAT"] == "kept (qualifies)"
+    for name, said in effect.items():
+        raised = (flags & Flag[name]) != 0
+        assert raised.any(), name
+        assert (said == "excluded") == (not accepted[raised].any()), name
