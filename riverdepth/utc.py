@@ -14,14 +14,15 @@ _UNIX_EPOCH = np.datetime64(0, "ns")
 
 
 def seconds_since(t, epoch) -> np.ndarray:
-    """Float seconds of ``t`` since ``epoch`` (NaT → NaN).
+    """Float seconds of ``t`` since ``epoch`` (NaT → NaN); ``epoch`` may be an array broadcast against ``t``.
 
     >>> seconds_since(np.array(["2026-01-01T00:00:01.5", "NaT"], "datetime64[ns]"), np.datetime64("2026-01-01"))
     array([1.5, nan])
     """
     t = np.asarray(t, "datetime64[ns]")
-    out = (t - np.datetime64(epoch, "ns")) / np.timedelta64(1, "s")
-    return np.where(np.isnat(t), np.nan, out)
+    epoch = np.asarray(epoch, "datetime64[ns]")
+    out = (t - epoch) / np.timedelta64(1, "s")
+    return np.where(np.isnat(t) | np.isnat(epoch), np.nan, out)
 
 
 def to_seconds(t) -> np.ndarray:

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputFileError
+from ..utc import seconds_since
 from .nmea import TIMED_TYPES, NmeaLog, read_nmea
 from .ppk import POS_QUALITY, PosSolution, read_pos
 
@@ -128,7 +129,7 @@ def _pos_report(sol: PosSolution) -> dict:
     gaps: list[dict] = []
     n_gaps, median, threshold, backwards = 0, None, None, 0
     if t.size >= 2:
-        dt = np.diff(t).astype(np.int64) / 1e9
+        dt = seconds_since(t[1:], t[:-1])
         backwards = int((dt < 0).sum())
         pos = dt[dt > 0]
         if pos.size:

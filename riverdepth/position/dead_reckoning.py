@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..utc import seconds_since
+
 __all__ = ["dead_reckon"]
 
 
@@ -24,9 +26,9 @@ def dead_reckon(t_src, x, y, speed_ms, course_deg, t_query, max_bridge_s: float)
     ok = np.zeros(tq.shape, bool)
     if not good.any():
         return xo, yo, ok
-    tg = ts[good].astype(np.int64)
-    k = np.searchsorted(tg, tq.astype(np.int64), "right") - 1
-    dt = np.where(k >= 0, (tq.astype(np.int64) - tg[np.maximum(k, 0)]) / 1e9, np.inf)
+    tg = ts[good]
+    k = np.searchsorted(tg, tq, "right") - 1
+    dt = np.where(k >= 0, seconds_since(tq, tg[np.maximum(k, 0)]), np.inf)
     ok = (k >= 0) & ~np.isnat(tq) & (dt <= max_bridge_s)
     kk = np.maximum(k, 0)
     rad = np.radians(c[good][kk])

@@ -375,7 +375,8 @@ def velocity_vectors(time, x, y, *, window_s: float = 4.0, accel_window_s: float
     magnitude the velocity reproduces); acceleration is the centred difference of the velocity over
     ``accel_window_s`` (longer: differentiating twice amplifies the position noise).
     """
-    t = (_utc(time) - _utc(time)[0]) / np.timedelta64(1, "s")
+    t = _utc(time)
+    t = seconds_since(t, t[0])
     x, y = np.asarray(x, float), np.asarray(y, float)
     n = t.size
     if n < 3:

@@ -18,6 +18,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ConfigError
 from ..geodesy import Projector
+from ..utc import seconds_since
 from .config import TIDE_SPEEDS_DEG_PER_H, SimConfig
 
 __all__ = ["River", "SimGauge", "smoothstep"]
@@ -238,7 +239,7 @@ class River:
         c = self.config
         s = np.asarray(s, float)
         t = np.asarray(t, dtype="datetime64[ns]")
-        tau = (t - _TIDE_EPOCH).astype(np.int64) / 1e9 - self.tide_lag_s(s)
+        tau = seconds_since(t, _TIDE_EPOCH) - self.tide_lag_s(s)
         f = self.tide_factor(s)
         u = np.clip(s, 0.0, self.length_m) / self.length_m
         g = {name: ph for name, _, ph in c.constituents}
