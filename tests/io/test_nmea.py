@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import time
+from collections import Counter
 
 import numpy as np
 import pytest
@@ -338,11 +338,11 @@ def test_fuzz_valid_checksum_garbage_fields(tmp_path, sents):
     _check_fuzz(tmp_path, "\n".join(pre + S(a, f) for pre, a, f in sents).encode("latin-1"))
 
 
-# ------------------------------------------------------------------ speed
+# ------------------------------------------------------------------ a day-sized log (its speed: scripts/bench_nmea.py)
 
 
-def test_350k_lines_under_two_seconds(tmp_path):
-    """A 350 000-line survey log is read in under 2 s (measured ~0.45 s on the dev machine)."""
+def test_350k_lines_all_accounted_for(tmp_path):
+    """A 350 000-line survey log: every line decoded into its sentence type, every depth read, times in order."""
     untimed = [S("GPHDT", ["90.1", "T"]), S("GPVTG", ["63.4", "T", "", "M", "4.1", "N", "7.6", "K", "D"])]
     untimed += [S("SDDPT", ["5.25", "0.40", ""]), S("SDDBT", ["17.2", "f", "5.25", "M", "2.9", "F"])] * 5
     lines: list[str] = []
@@ -351,12 +351,13 @@ def test_350k_lines_under_two_seconds(tmp_path):
         hms = f"{k // 3600 % 24:02d}{k // 60 % 60:02d}{k % 60:02d}.00"
         lines += [_rmc(hms, "130326"), _gga(hms), _zda(hms, "13", "03", "2026"), *untimed]
         k += 1
-    p = _write(tmp_path, lines[:350_000])
-    t0 = time.perf_counter()
-    lg = read_nmea(p)
-    elapsed = time.perf_counter() - t0
+    lines = lines[:350_000]
+    lg = read_nmea(_write(tmp_path, lines))
     assert lg.total_lines == 350_000 and lg.reconcile() and not lg.checksum_failures
-    assert elapsed < 2.0, f"read_nmea took {elapsed:.2f} s for 350k lines"
+    assert dict(lg.counts) == dict(Counter(line[3:6] for line in lines))
+    dpt = lg.depths["DPT"]
+    assert len(dpt) == lg.counts["DPT"] and np.all(np.asarray(dpt.depth_m) == 5.25)
+    assert np.all(np.diff(lg.fixes.time[np.isfinite(lg.fixes.lat)]) > np.timedelta64(0, "ns"))
 
 
 # ------------------------------------------------------------------ real logs in ../shared/data/nmea

@@ -152,7 +152,7 @@ def test_valid_survey_processes(survey, capsys):
     code = main(["process", str(survey / "survey.toml"), "-o", str(survey / "out"), "-q", "--products", "summary"])
     assert code == 0 and capsys.readouterr().err == ""
     summary = json.loads((survey / "out" / "summary.json").read_text())
-    truth_rows = sum(1 for _ in open(survey / "truth" / "pings.csv")) - 1
+    truth_rows = len((survey / "truth" / "pings.csv").read_text().splitlines()) - 1
     assert summary["pings"]["total"] == truth_rows and summary["pings"]["reconciles"]
     assert sorted(p.name for p in (survey / "out").iterdir()) == ["summary.json"]
 

@@ -27,12 +27,12 @@ def test_demo_writes_inputs_and_products(demo):
     cfg = load_config(demo / "survey.toml")  # every file it names exists
     assert cfg.sounder.log == demo / "raw" / "sounder.log" and cfg.tide.tables == demo / "tide_tables"
     s = json.loads((demo / "out" / "summary.json").read_text())
-    truth_rows = sum(1 for _ in open(demo / "truth" / "pings.csv")) - 1
+    truth_rows = len((demo / "truth" / "pings.csv").read_text().splitlines()) - 1
     snd = s["inputs"]["sounder"]
     assert snd["file"] == str(demo / "raw" / "sounder.log") and snd["pings"] == snd["sentences"]["DPT"] == truth_rows
     for side, key in (("port", "port_pos"), ("starboard", "starboard_pos")):
         g = s["inputs"]["gnss"][side]
-        records = sum(1 for line in open(getattr(cfg.gnss, key)) if not line.startswith("%"))
+        records = sum(1 for line in getattr(cfg.gnss, key).read_text().splitlines() if not line.startswith("%"))
         assert g["file"] == str(getattr(cfg.gnss, key)) and g["epochs"] == records > 30000, side
     tables = read_tide_tables(demo / "tide_tables")
     assert [(g["name"], g["events"]) for g in s["gauges"]] == [(g.name, len(g.times)) for g in tables]
@@ -81,7 +81,7 @@ def test_inspect_json_on_the_demo_sounder_log(demo, capsys):
     """inspect --json: sentences maps types to counts; the sounder log has one DPT and one DBT per ping."""
     assert main(["inspect", str(demo / "raw" / "sounder.log"), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
-    truth_rows = sum(1 for _ in open(demo / "truth" / "pings.csv")) - 1
+    truth_rows = len((demo / "truth" / "pings.csv").read_text().splitlines()) - 1
     assert report["sentences"]["DPT"]["count"] == report["sentences"]["DBT"]["count"] == truth_rows
     assert report["anomalies"] == []  # the simulated logger is clean
 

@@ -42,7 +42,7 @@ def rerun(short_products, tmp_path_factory):
 def test_every_ping_is_accounted_for(result, day):
     """Soundings + rejected = pings = DPT sentences = truth rows; the outage pings are the rejected ones."""
     s = result.summary
-    truth_rows = sum(1 for _ in open(day / "truth" / "pings.csv")) - 1
+    truth_rows = len((day / "truth" / "pings.csv").read_text().splitlines()) - 1
     assert s["pings"]["total"] == truth_rows == s["inputs"]["sounder"]["sentences"]["DPT"]
     assert s["pings"]["soundings_layer"] + s["pings"]["rejected_layer"] == truth_rows
     assert s["inputs"]["sounder"]["lines_reconcile"] and s["pings"]["reconciles"]

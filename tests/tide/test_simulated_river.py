@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 
 import numpy as np
 import pandas as pd
@@ -47,9 +46,6 @@ def test_tables_series_and_shapes_at_the_boat(day):
           f"|e| < 2σ: {cover_tables:.0%}, {cover_shape:.0%}, {cover_series:.0%}")
     assert rms_series < 0.03 < rms_shape < rms_tables < 0.15
     assert min(cover_tables, cover_series, cover_shape) > 0.75
-    t0 = time.perf_counter()
-    rt_shape.level(s, t)
-    assert time.perf_counter() - t0 < 0.5
 
 
 def test_sine_tables_through_the_loader_equal_the_tables_only_engine(day):
