@@ -26,7 +26,7 @@ from .tide import RiverTide, halfwave_level, load_tide_source, read_gauge_source
 from .tide.separation import SeparationModel, read_separation
 from .soundings.calibrate import estimate_latency, sound_speed
 from .soundings.tvu import best_order, estimate_tvu
-from .products.grid import grid_soundings
+from .surface.grid import grid_soundings
 from .products.approach import nearest_approach
 from .products.report import write_report
 from .pipeline import SurveyResult, process

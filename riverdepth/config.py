@@ -3,7 +3,7 @@
 Each ``[section]`` of survey.toml is a frozen dataclass below; each of its fields is one key, declared once
 with its kind, default and meaning (:func:`_key`). Everything else comes from these declarations: the
 validation of a survey.toml (every message names the file and key), the typed settings the stages receive
-(``cfg.gnss.max_gap_s``), :data:`SCHEMA`, the defaults of :class:`riverdepth.products.grid.GridParams` and
+(``cfg.gnss.max_gap_s``), :data:`SCHEMA`, the defaults of :class:`riverdepth.surface.grid.GridParams` and
 of the CLI options, and the key table of the README (:func:`markdown_table`, checked by the tests).
 """
 

@@ -4,7 +4,7 @@
 
 Simulates the demo day into a temporary folder (or uses DEMO_FOLDER, a folder written by
 ``riverdepth demo``/``simulate`` with default SimConfig knobs for the river), processes it, grids the
-soundings in channel coordinates (riverdepth.products.grid) and the same soundings isotropically in x, y (same
+soundings in channel coordinates (riverdepth.surface.grid) and the same soundings isotropically in x, y (same
 cells, same neighbours, same variogram), and prints the RMS error against the true bed by distance from the
 nearest sounding, inside the surveyed corridor and over every gridded cell, for depth below chart datum and
 bed elevation; then the calibration of the uncertainty band (RMS error / RMS stated 1-σ) and the timings.
@@ -47,7 +47,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true", help="print the numbers as JSON")
     args = ap.parse_args(argv)
 
-    from riverdepth.products.grid import COVERAGE_SURVEYED, GridParams, grid_soundings
+    from riverdepth.surface.grid import COVERAGE_SURVEYED, GridParams, grid_soundings
     from riverdepth.pipeline import process
     from riverdepth.sim import River, SimConfig, simulate_day
 

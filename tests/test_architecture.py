@@ -21,6 +21,8 @@ RANKS = [
     {"centreline"},
     {"soundings"},
     {"tide"},
+    {"surface"},
+    {"dredge"},
     {"products", "summary"},
     {"sim"},
     {"pipeline"},

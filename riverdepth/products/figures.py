@@ -13,7 +13,7 @@ import pandas as pd
 from ..geodesy import Projector
 from . import plots
 from .files import FIGURES, PRODUCTS
-from .grid import sample_sections
+from ..surface.grid import sample_sections
 
 __all__ = ["survey_figures", "grid_figures", "map_context", "run_figure"]
 

@@ -16,8 +16,8 @@ from ..errors import InputFileError
 from ..io.raster import write_geotiff
 from ..soundings.tvu import tide_sigma_from_pass_agreement
 from .files import PRODUCTS
-from .grid import (BANDS, GridParams, contour_lines, coverage_polygons, cross_section_lines, default_sections,
-                   grid_soundings)
+from ..surface.grid import (BANDS, GridParams, contour_lines, coverage_polygons, cross_section_lines,
+                            default_sections, grid_soundings)
 from .styles import load_style
 
 __all__ = ["grid_params", "tide_sigma_fallback", "bed_surface", "river_polygon", "write_bed_surface"]
@@ -26,7 +26,7 @@ log = logging.getLogger(__name__)
 
 
 def grid_params(settings: ProductsSettings) -> GridParams:
-    """:class:`riverdepth.products.grid.GridParams` from the [products] settings."""
+    """:class:`riverdepth.surface.grid.GridParams` from the [products] settings."""
     return GridParams(cell_m=settings.cell_m, anisotropy=settings.anisotropy,
                       corridor_across_m=settings.corridor_across_m, corridor_along_m=settings.corridor_along_m,
                       extent=settings.grid_extent, contour_interval_m=settings.contour_interval_m)

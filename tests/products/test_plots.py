@@ -265,7 +265,7 @@ def test_bed_figures(tmp_path, drawn_figures):
     depths, the sections and the soundings they were given."""
     from matplotlib.colors import to_rgb
 
-    from riverdepth.products.grid import cross_section_lines, grid_soundings
+    from riverdepth.surface.grid import cross_section_lines, grid_soundings
 
     theta = np.linspace(0.0, 1.0, 200)
     cl = Centreline(500000 + 3000 * np.sin(theta), 9900000 + 3000 * (1 - np.cos(theta)), "EPSG:32750")

@@ -1,4 +1,4 @@
-"""Tests of riverdepth.products.grid: kriging in channel coordinates against analytic beds and the simulator's truth."""
+"""Tests of riverdepth.surface.grid: kriging in channel coordinates against analytic beds and the simulator's truth."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 
 from riverdepth.centreline.line import Centreline
 from riverdepth.errors import ConfigError
-from riverdepth.products.grid import (
+from riverdepth.surface.grid import (
     COVERAGE_INTERPOLATED, COVERAGE_SURVEYED, GridParams, Variogram, contour_lines, cross_section_lines, decimate,
     fit_variogram, grid_soundings, krige)
 from riverdepth.sim import River
