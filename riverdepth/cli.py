@@ -15,7 +15,7 @@ import numpy as np
 from . import __version__
 from .centreline.line import Centreline
 from .centreline.points import locate_points
-from .config import CentrelineSettings, ProductsSettings, TideSettings, choices
+from .config import CentrelineSettings, DredgeSettings, ProductsSettings, TideSettings, choices
 from .errors import CentrelineError, OutputExistsError, RiverdepthError
 from .geodesy import Projector, parse_lat_lon, resolve_crs
 from .io.atomic import atomic_write_text
@@ -24,6 +24,7 @@ from .io.tides import write_series_csv
 from .io.vectors import read_points, read_track, write_centreline
 from .pipeline import process
 from .products import PRODUCTS, check_outputs, regrid, rereport
+from .products.redo import redredge
 from .products.plots import plot_tide_day
 from .sim import SimConfig, simulate_day
 from .tide import load_tide_source
@@ -38,6 +39,7 @@ typical day:
   riverdepth process survey.toml -o out/           reduce the day to chart datum; open out/survey.gpkg in QGIS
   riverdepth grid out/ --cell 5                    redo the bed surface (bed_surface.tif, contours) at 5 m cells
   riverdepth report out/                           redo out/report.html (open it in a browser)
+  riverdepth dredge out/ --template template.csv   dredge volumes, shoals, channel condition (out/dredge/)
   riverdepth centreline fit raw/*.pos -o cl.gpkg   fit a centreline to the tracks
   riverdepth chainage cl.gpkg --points pts.csv     chainage and offset of points
 
@@ -108,6 +110,23 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_dredge(args) -> int:
+    t0 = time.perf_counter()
+    d = redredge(args.folder, args.template, dest=args.output, reach_m=args.reach, coverage_min=args.coverage_min)
+    if not args.quiet:
+        folder = Path(args.output) if args.output else Path(args.folder) / "dredge"
+        for method, cats in d["volumes"].items():
+            v = cats.get("required") or {}
+            covered = (v.get("surveyed_share") or 0) + (v.get("interpolated_share") or 0)
+            print(f"{method}: required {v.get('volume_m3', 0):,.0f} m³ (95 %: {v.get('volume_low_m3', 0):,.0f} – "
+                  f"{v.get('volume_high_m3', 0):,.0f}), footprint {covered:.1%} covered")
+        sh = d["shoals"]
+        print(f"{sh['count']} shoals; least controlling depth {d['condition']['least_controlling_depth_m']} m below CD")
+        print(f"wrote {folder}/ (volumes.csv, shoals.csv, condition.csv, dredge.gpkg, figures/) in "
+              f"{time.perf_counter() - t0:.1f} s")
+    return 0
+
+
 def cmd_demo(args) -> int:
     folder = Path(args.folder)
     out = folder / "out"
@@ -117,7 +136,7 @@ def cmd_demo(args) -> int:
     t0 = time.perf_counter()
     if not args.quiet:
         print(f"simulating a survey day into {folder}/ …", flush=True)
-    simulate_day(folder, SimConfig.messy(seed=args.seed) if args.messy else SimConfig(seed=args.seed))
+    simulate_day(folder, SimConfig.messy(seed=args.seed) if args.messy else SimConfig.demo(seed=args.seed))
     t1 = time.perf_counter()
     result = process(folder / "survey.toml", out, overwrite=True, progress=not args.quiet)
     t2 = time.perf_counter()
@@ -343,6 +362,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sections", type=float, nargs="+", metavar="CHAINAGE_M", help="cross-section chainages, m")
     _common(p)
     p.set_defaults(func=cmd_grid)
+
+    p = sub.add_parser("dredge", help="dredge volumes, shoals and channel condition against a channel template",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       description="Compare the bed surface and soundings of FOLDER (an output folder of `riverdepth "
+                                   "process`) with a channel template: volumes per category (required, advance "
+                                   "maintenance, allowable overdepth) per reach and in total by three methods (grid, "
+                                   "TIN, average end area of the cross-section lines), each with its 95 % range and "
+                                   "the share of its footprint surveyed, interpolated and not covered; shoals; "
+                                   "controlling depth per channel quarter. Writes FOLDER/dredge/ (or -o DIR) and "
+                                   "updates FOLDER's summary.json and report.html.",
+                       epilog="template.csv columns: from_chainage_m, to_chainage_m, axis_offset_m (+ left of the "
+                              "centreline), bottom_width_m,\n  required_depth_m (below CD), side_slope (horizontal "
+                              "per 1 vertical), advance_maintenance_m, allowable_overdepth_m\n\nexample:\n"
+                              "  riverdepth dredge demo-survey/out --template demo-survey/template.csv")
+    p.add_argument("folder", metavar="FOLDER", help="output folder of `riverdepth process`")
+    p.add_argument("--template", required=True, metavar="CSV", help="channel template (columns above)")
+    p.add_argument("-o", "--output", metavar="DIR", help="write the dredging products here instead of FOLDER/dredge "
+                                                         "(FOLDER is then left as it is)")
+    p.add_argument("--reach", type=float, metavar="M",
+                   help=f"chainage length of the volume rows (default {DredgeSettings.reach_m:g} m)")
+    p.add_argument("--coverage-min", type=float, metavar="SHARE",
+                   help=f"warn about rows less covered than this (default {DredgeSettings.coverage_min:g})")
+    _common(p)
+    p.set_defaults(func=cmd_dredge)
 
     p = sub.add_parser("report", help="redo report.html of an output folder",
                        description="Write FOLDER/report.html again from FOLDER/summary.json, FOLDER/figures and "

@@ -21,7 +21,7 @@ from .errors import ConfigError, InputFileError
 
 __all__ = ["SurveyConfig", "load_config", "SCHEMA", "SECTIONS", "REQUIRED", "choices", "markdown_table", "SurveySettings",
            "GnssSettings", "SounderSettings", "VesselSettings", "CentrelineSettings", "TideSettings", "QcSettings",
-           "TruthSettings", "ProductsSettings"]
+           "TruthSettings", "ProductsSettings", "DredgeSettings"]
 
 
 class _Required:
@@ -47,6 +47,8 @@ class SurveySettings:
     name: str = _key(_STR, "survey", "title used in products")
     crs: str = _key(_STR, "auto", '`"auto"` (UTM zone of the survey) or a projected CRS such as `"EPSG:32750"`')
     date: str | None = _key(_STR, None, "UTC date `YYYY-MM-DD` for time-only sentences when a log has no RMC/ZDA")
+    plan: Path | None = _key(_PATH, None, "planned survey lines (GeoJSON, GeoPackage or CSV, with `name` and `kind` "
+                                          "= cross/long): each survey line is matched to the planned line it followed")
 
 
 @dataclass(frozen=True)
@@ -170,11 +172,22 @@ class ProductsSettings:
     station_interval_m: float = _key(_FLOAT, 1000.0, "km-post spacing along the centreline, m")
 
 
+@dataclass(frozen=True)
+class DredgeSettings:
+    template: Path | None = _key(_PATH, None, "channel template CSV (`from_chainage_m, to_chainage_m, axis_offset_m, "
+                                             "bottom_width_m, required_depth_m, side_slope, advance_maintenance_m, "
+                                             "allowable_overdepth_m`): with it `process` writes the dredging products")
+    reach_m: float = _key(_FLOAT, 100.0, "chainage length of the volume rows, m")
+    condition_reach_m: float = _key(_FLOAT, 500.0, "chainage length of the channel-condition rows, m")
+    coverage_min: float = _key(_FLOAT, 0.95, "a volume row whose footprint is less covered (surveyed + "
+                                             "interpolated) than this share is marked and warned about")
+
+
 #: section name → its settings class, in survey.toml order
 SECTIONS: dict[str, type] = {
     "survey": SurveySettings, "gnss": GnssSettings, "sounder": SounderSettings, "vessel": VesselSettings,
     "centreline": CentrelineSettings, "tide": TideSettings, "qc": QcSettings, "truth": TruthSettings,
-    "products": ProductsSettings,
+    "products": ProductsSettings, "dredge": DredgeSettings,
 }
 _REQUIRED_SECTIONS = ("sounder", "vessel")
 
@@ -198,6 +211,7 @@ class SurveyConfig:
     qc: QcSettings = field(default_factory=QcSettings)
     truth: TruthSettings = field(default_factory=TruthSettings)
     products: ProductsSettings = field(default_factory=ProductsSettings)
+    dredge: DredgeSettings = field(default_factory=DredgeSettings)
 
     @property
     def ppk(self) -> bool:
@@ -362,6 +376,10 @@ def _check(cfg: SurveyConfig, path: Path) -> None:
     if cfg.tide.mode == "gnss" and cfg.tide.separation_model is None:
         raise ConfigError(f"{path}: tide.mode = 'gnss' needs tide.separation_model (a cd_separation.csv written by "
                           "`riverdepth process` on an earlier day with tide tables)")
+    d = cfg.dredge
+    if d.reach_m <= 0 or d.condition_reach_m <= 0 or not 0 < d.coverage_min <= 1:
+        raise ConfigError(f"{path}: dredge.reach_m/condition_reach_m = {d.reach_m}/{d.condition_reach_m}, "
+                          f"dredge.coverage_min = {d.coverage_min}: need lengths > 0 and 0 < coverage_min ≤ 1")
     q = cfg.qc
     if not 0 <= q.min_depth_m < q.max_depth_m:
         raise ConfigError(f"{path}: qc.min_depth_m/max_depth_m = {q.min_depth_m}/{q.max_depth_m}: need 0 ≤ min < max")

@@ -29,6 +29,7 @@ from .products.files import check_outputs
 from .products.writer import write_products
 from .sim.truth import compare_with_truth
 from .soundings.calibrate import corrected_depth, latency_check
+from .soundings.lines import assign_lines, read_plan, split_lines
 from .soundings.passes import assign_passes
 from .soundings.pings import read_pings
 from .soundings.profile import bin_by_chainage
@@ -62,6 +63,7 @@ class SurveyResult:
     cd_profile: pd.DataFrame         # CD ellipsoidal height per pass and chainage bin
     summary: dict = field(default_factory=dict)
     separation: SeparationModel | None = None  # CD height model from this day's GNSS surface and tide tables
+    lines: pd.DataFrame | None = None  # survey lines (cross-sections, long lines): one row each, with geometry
 
 
 class _Stages:
@@ -137,6 +139,10 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
     sound["depth_m"], tilt_flags = corrected_depth(cfg.sounder, cfg.qc, cfg.vessel.pitch_deg, sound)
     flags = flag_soundings(cfg.qc, cfg.vessel, sound, beyond, sound.time_flags.to_numpy() | tilt_flags)
     epochs["pass"], sound["pass"], sound["pass_name"], directions = assign_passes(epochs, sound, cfg.qc.stop_speed_ms)
+    plan = read_plan(cfg.survey.plan) if cfg.survey.plan is not None else None
+    lines = split_lines(epochs, centreline, plan=plan, max_gap_s=cfg.gnss.max_gap_s)
+    epochs["survey_line"], epochs["line_kind"] = lines.epoch_line, lines.epoch_kind
+    sound["survey_line"], sound["line_kind"] = assign_lines(epochs, lines, sound)
 
     stage("tide")
     gauges, gauges_left_out = place_gauges(all_gauges, centreline, max_offset_m=cfg.qc.max_offset_m)
@@ -175,7 +181,7 @@ def process(config, outdir=None, *, overwrite: bool = False, progress: bool = Fa
             meta={"crs": crs.to_string(), "centreline": cl_source, "survey": cfg.survey.name,
                   "tide_tables": str(cfg.tide.tables), "time_span": f"{np.nanmin(times)} / {np.nanmax(times)}"})
     result = SurveyResult(cfg, crs, sound, epochs, centreline, cl_source, gauges, tide, profile, cd_profile, {},
-                          separation)
+                          separation, lines.table)
 
     stage("truth")
     result.summary = survey_summary(result, inputs={"sounder": sounder_acc, "gnss": gnss_acc}, directions=directions,

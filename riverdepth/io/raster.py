@@ -11,7 +11,7 @@ from rasterio.enums import Resampling
 
 from .atomic import atomic_path, atomic_write_text
 
-__all__ = ["write_geotiff", "NODATA"]
+__all__ = ["write_geotiff", "read_geotiff", "NODATA"]
 
 #: nodata of the float32 bands (depths can be negative: drying heights)
 NODATA = -9999.0
@@ -64,3 +64,17 @@ def write_geotiff(path, bands: dict[str, np.ndarray], *, transform, crs, descrip
                     dst.update_tags(ns="rio_overview", resampling="average")
     if qml is not None:
         atomic_write_text(Path(path).with_suffix(".qml"), qml)
+
+
+def read_geotiff(path) -> tuple[dict[str, np.ndarray], object, object]:
+    """``(bands, transform, crs)`` of a GeoTIFF written by :func:`write_geotiff`: each band by its ``NAME``
+    tag (else its description), nodata as NaN."""
+    with rasterio.open(path) as src:
+        bands = {}
+        for i in range(1, src.count + 1):
+            name = src.tags(i).get("NAME") or src.descriptions[i - 1] or f"band{i}"
+            a = src.read(i).astype(float)
+            if src.nodata is not None:
+                a[a == src.nodata] = np.nan
+            bands[name] = a
+        return bands, src.transform, src.crs

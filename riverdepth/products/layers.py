@@ -26,13 +26,14 @@ sounding_columns = [
     "ping", "time", "pass", "pass_name", "chainage_m", "offset_m", "depth_raw_m", "depth_surface_m", "tide_m",
     "tide_uncertainty_m", "depth_cd_m", "bed_elevation_m", "cd_height_m", "water_surface_m", "transducer_height_m",
     "transducer_draft_m", "heading_deg", "roll_deg", "speed_ms", "squat_m", "heave_m", "qc_flags", "qc_flag_names",
-    "accepted", "tvu_m", "iho_order", "line",
+    "accepted", "tvu_m", "iho_order", "line", "survey_line", "line_kind",
 ]
 
 
 LAYER_DESCRIPTIONS = {
     "soundings": "every positioned ping: depths (m, below CD positive down), heights (m, ellipsoidal), flags, TVU",
     "track": "the boat's track (reference point), one line per pass",
+    "lines": "survey lines found in the track (cross-sections, long lines), with the planned line each followed",
     "centreline": "river centreline from the mouth upstream; chainage is measured along it",
     "stations": "km posts along the centreline",
     "cross_sections": "cross-section lines across the gridded bed surface, with depth statistics",
@@ -137,6 +138,12 @@ def survey_layers(result, soundings: pd.DataFrame, *, stations_every: float, lan
     stations = gpd.GeoDataFrame({"label": st["label"], "chainage_m": st["chainage_m"]},
                                 geometry=shapely.points(st["x"], st["y"]), crs=crs)
     layers = {"soundings": snd, "track": track, "centreline": centreline, "stations": stations}
+    if result.lines is not None and len(result.lines):
+        tab = result.lines.copy()
+        for c in ("start_time", "end_time"):
+            if c in tab:
+                tab[c] = utc_series(tab[c]).to_numpy()
+        layers["lines"] = gpd.GeoDataFrame(tab, geometry="geometry", crs=crs)
     layers.update({k: v for k, v in grid_layers.items() if k == "cross_sections"})
     if result.gauges:
         layers["gauges"] = gpd.GeoDataFrame(

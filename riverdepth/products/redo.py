@@ -13,10 +13,13 @@ import pandas as pd
 import pyogrio
 
 from ..centreline.line import Centreline
-from ..config import ProductsSettings
+from ..config import DredgeSettings, ProductsSettings
 from ..errors import InputFileError, InputFormatError
 from ..io.atomic import atomic_write_text
 from ..io.gpkg import replace_layers
+from ..io.raster import read_geotiff
+from ..surface.grid import BedGrid, GridParams, Variogram
+from .dredge import DREDGE_DIR, dredge_products
 from .figures import grid_figures
 from .files import PRODUCTS
 from .layers import LAYER_DESCRIPTIONS, layer_styles
@@ -24,7 +27,7 @@ from .provenance import style_time
 from .report import write_report
 from .surface import bed_surface, tide_sigma_fallback, write_bed_surface
 
-__all__ = ["read_back", "regrid", "rereport"]
+__all__ = ["read_back", "read_bed_surface", "regrid", "rereport", "redredge"]
 
 
 def read_back(outdir: Path):
@@ -93,3 +96,50 @@ def rereport(outdir) -> Path:
     path = outdir / PRODUCTS["report"]
     write_report(outdir, summary, path)
     return path
+
+
+def read_bed_surface(outdir: Path, centreline, summary: dict) -> BedGrid:
+    """The bed surface of an output folder (bed_surface.tif) as a :class:`BedGrid`, its cells located on
+    ``centreline`` and its parameters from summary.json's ``grid`` entry."""
+    path = outdir / PRODUCTS["grid"]
+    if not path.exists():
+        raise InputFileError(f"{path}: missing; run `riverdepth process SURVEY_TOML -o {outdir}` (or "
+                             f"`riverdepth grid {outdir}`) first")
+    bands, transform, crs = read_geotiff(path)
+    g = summary.get("grid") or {}
+    rows, cols = bands["depth_cd_m"].shape
+    x = transform.c + transform.a * (np.arange(cols) + 0.5)
+    y = transform.f + transform.e * (np.arange(rows) + 0.5)
+    xx, yy = np.meshgrid(x, y)
+    on = np.isfinite(bands["depth_cd_m"])
+    s, n = np.full(xx.shape, np.nan), np.full(xx.shape, np.nan)
+    s[on], n[on], _ = centreline.locate(xx[on], yy[on], extend=True)
+    params = GridParams(**{k: v for k, v in (g.get("params") or {}).items()
+                           if k in {f.name for f in dataclasses.fields(GridParams)}})
+    variogram = Variogram(**{k: v for k, v in (g.get("variogram") or {}).items()
+                             if k in {f.name for f in dataclasses.fields(Variogram)}})
+    return BedGrid(crs, transform, bands, s, n, params, variogram)
+
+
+def redredge(outdir, template, *, dest=None, reach_m: float | None = None, condition_reach_m: float | None = None,
+             coverage_min: float | None = None) -> dict:
+    """The dredging products of an output folder against ``template`` (a template CSV), from its bed surface
+    and soundings layer. Without ``dest`` they go to ``outdir/dredge/`` and summary.json and report.html are
+    updated; with ``dest`` only that folder is written. Unset settings keep the survey's ``[dredge]`` ones.
+    Returns the dredge summary."""
+    outdir = Path(outdir)
+    soundings, centreline, _, summary = read_back(outdir)
+    grid = read_bed_surface(outdir, centreline, summary)
+    d = dict(((summary.get("provenance") or {}).get("config") or {}).get("dredge") or {})
+    folder = Path(dest) if dest is not None else outdir / DREDGE_DIR
+    out = dredge_products(template, grid, soundings, centreline, folder,
+                          reach_m=reach_m or d.get("reach_m") or DredgeSettings.reach_m,
+                          condition_reach_m=condition_reach_m or d.get("condition_reach_m")
+                          or DredgeSettings.condition_reach_m,
+                          coverage_min=coverage_min or d.get("coverage_min") or DredgeSettings.coverage_min,
+                          title=str(summary.get("survey", "")))
+    if dest is None:
+        summary["dredge"] = out
+        atomic_write_text(outdir / PRODUCTS["summary"], json.dumps(summary, indent=2, default=str) + "\n")
+        write_report(outdir, summary, outdir / PRODUCTS["report"])
+    return out

@@ -64,7 +64,51 @@ _FIGURE_CAPTIONS = {
     "cross_sections": "Cross-sections of the gridded bed looking downstream, with nearby soundings.",
     "bed_map": "Gridded bed surface at true scale over one reach, with contours and cross-sections.",
     "bed_strip": "The whole gridded bed in channel coordinates (straightened river).",
+    "cut_thickness": "Cut above the required-depth template, cell by cell, with the template's toes and tops of slope.",
+    "reach_volumes": "Dredge volume per reach by category (grid method, 95 % range), other methods' required volume, "
+                     "and the share of each reach's footprint surveyed or interpolated.",
+    "dredge_sections": "Cross-sections of the gridded bed with the required-depth template and the pay prism.",
 }
+_CATEGORY_NAMES = {"required": "required", "advance_maintenance": "advance maintenance",
+                   "allowable_overdepth": "allowable overdepth", "non_pay": "non-pay"}
+
+
+def _dredge_section(outdir: Path, d: dict) -> str:
+    """The report's dredging section from summary.json's ``dredge`` entry."""
+    rows = []
+    for method, cats in (d.get("volumes") or {}).items():
+        for cat, v in cats.items():
+            covered = (v.get("surveyed_share") or 0) + (v.get("interpolated_share") or 0)
+            rows.append([_e(method), _e(_CATEGORY_NAMES.get(cat, cat)), _num(v.get("volume_m3"), "{:,.0f}"),
+                         f"{_num(v.get('volume_low_m3'), '{:,.0f}')} – {_num(v.get('volume_high_m3'), '{:,.0f}')}",
+                         _num(v.get("surveyed_share"), "{:.1%}"), _num(v.get("interpolated_share"), "{:.1%}"),
+                         _num(v.get("uncovered_share"), "{:.1%}"),
+                         "" if v.get("coverage_ok") else f"<span class='warn'>under {d.get('coverage_min', 0):.0%} "
+                                                         f"covered ({covered:.1%})</span>"])
+    sh = d.get("shoals") or {}
+    big = sh.get("largest") or {}
+    cond = d.get("condition") or {}
+    short = d.get("pieces_short_of_coverage") or []
+    text = (f"<p>Template <code>{_e(d.get('template_file'))}</code>: {(d.get('template') or {}).get('rows', 0)} rows; "
+            f"volumes per {_e(d.get('reach_m'))} m reach in <code>dredge/volumes.csv</code>. Uncovered footprint is "
+            f"left out of a volume, never counted as zero: read each volume with its coverage. "
+            f"{_e(d.get('uncertainty'))}</p>"
+            f"<p>{sh.get('count', 0)} shoals above the required depth"
+            + (f"; the largest {_num(big.get('volume_m3'), '{:,.0f}')} m³ over {_num(big.get('area_m2'), '{:,.0f}')} m² "
+               f"at km {_num((big.get('chainage_m') or 0) / 1000, '{:.3f}')}, least depth "
+               f"{_num(big.get('least_depth_cd_m'), '{:.2f}')} m below CD" if big else "")
+            + f". Least controlling depth {_num(cond.get('least_controlling_depth_m'), '{:.2f}')} m below CD; least "
+              f"share of the bottom width at the required depth {_num(cond.get('least_available_share'), '{:.1%}')} "
+              f"(<code>dredge/condition.csv</code>).</p>"
+            + (f"<p class='warn'>{len(short)} volume rows are covered less than {d.get('coverage_min', 0):.0%}.</p>"
+               if short else ""))
+    files = d.get("files") or {}
+    figs = "".join(_figure(outdir, f"dredge/{files[k]}" if k in files else None, cap) for k, cap in
+                   (("cut_thickness", "cut_thickness"), ("reach_volumes", "reach_volumes"), ("sections", "dredge_sections")))
+    return ("<section id='dredge'><h2>Dredging</h2>" + text
+            + _table(rows, ["method", "category", "volume (m³)", "95 % range (m³)", "surveyed", "interpolated",
+                            "uncovered", ""], {2, 3, 4, 5, 6})
+            + figs + "</section>")
 
 
 def _e(v) -> str:
@@ -124,7 +168,8 @@ def render_report(outdir, summary: dict) -> str:
     title = s.get("survey", "survey")
     span = s.get("time_span", {})
     parts = []
-    nav = ["processed", "counts", "passes", "tide", "approach", "agreement", "iho", "bed", "figures"]
+    nav = ["processed", "counts", "passes", "tide", "approach", "agreement", "iho", "bed",
+           *(["dredge"] if s.get("dredge") else []), "figures"]
     if s.get("truth"):
         nav.append("truth")
     nav.append("provenance")
@@ -304,6 +349,8 @@ def render_report(outdir, summary: dict) -> str:
     parts.append("<section id='bed'><h2>Bed surface</h2>" + bed + _figure(outdir, figs.get("bed_map"), "bed_map")
                  + _figure(outdir, figs.get("bed_strip"), "bed_strip")
                  + _figure(outdir, figs.get("cross_sections"), "cross_sections") + "</section>")
+    if s.get("dredge"):
+        parts.append(_dredge_section(outdir, s["dredge"]))
 
     # --- other figures
     fig_html = _figure(outdir, "profile.png" if (outdir / "profile.png").exists() else None, "profile")

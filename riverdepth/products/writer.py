@@ -33,6 +33,7 @@ from ..flags import Flag
 from ..io.atomic import atomic_write_text
 from ..io.gpkg import write_gpkg
 from ..soundings.tvu import order_shares
+from .dredge import DREDGE_DIR, dredge_products
 from .figures import survey_figures
 from .files import PRODUCTS
 from .layers import (LAYER_DESCRIPTIONS, approach_summary, approach_table, layer_styles, soundings_frame,
@@ -92,6 +93,15 @@ def write_products(result, outdir, *, products=None) -> dict[str, Path]:
         t0 = time.perf_counter()
         paths["grid"] = write_bed_surface(grid, outdir)
         lap("write grid", t0)
+    dredge = result.config.dredge
+    if dredge.template is not None and grid is not None:
+        t0 = time.perf_counter()
+        paths["dredge"] = outdir / DREDGE_DIR
+        summary["dredge"] = dredge_products(dredge.template, grid, result.soundings, result.centreline,
+                                            paths["dredge"], reach_m=dredge.reach_m,
+                                            condition_reach_m=dredge.condition_reach_m,
+                                            coverage_min=dredge.coverage_min, title=str(summary.get("survey", "")))
+        lap("dredging", t0)
     prov = provenance(result)
     summary["provenance"] = prov
     run = {"created_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),

@@ -19,6 +19,7 @@ from scipy.ndimage import gaussian_filter1d
 from ..position import motion
 from ..errors import ConfigError
 from .config import SimConfig
+from .dredge import plan_dredge_survey
 from .river import River, smoothstep
 
 __all__ = ["Track", "simulate_track", "vessel_to_enu"]
@@ -56,6 +57,9 @@ class Track:
     vy: np.ndarray
     water_surface: np.ndarray  # true surface ellipsoidal height at the RP, no waves (m)
     events: dict = field(default_factory=dict)  # name → (start, end) datetime64[ns]
+    #: dredging survey: per planned line (name, kind, s, n, first/last ping index, start/end time); [] without
+    lines: list = field(default_factory=list)
+    plan: object = None       # the DredgePlan (riverdepth.sim.dredge), None without a dredging survey
 
 
 def _lines(river: River, c: SimConfig, s):
@@ -76,14 +80,25 @@ def _path(river: River, c: SimConfig):
     r = 0.5 * (nup - ndn)
     phi = np.linspace(0.0, np.pi, int(np.ceil(np.pi * r / 2.0)) + 1)[1:-1]
     st, nt = s_turn - r * np.sin(phi), 0.5 * (nup + ndn) - r * np.cos(phi)
-    sb = np.linspace(s_turn, s1, int(np.ceil((s1 - s_turn) / 2.0)) + 1)
-    nb = _lines(river, c, sb)[1]
-    s = np.concatenate([sa, st, sb])
-    n = np.concatenate([na, nt, nb])
-    leg = np.concatenate([np.zeros(sa.size, int), np.ones(st.size, int), np.full(sb.size, 2)])
+    if c.dredge_survey_km is None:
+        sb = np.linspace(s_turn, s1, int(np.ceil((s1 - s_turn) / 2.0)) + 1)
+        nb = _lines(river, c, sb)[1]
+        s = np.concatenate([sa, st, sb])
+        n = np.concatenate([na, nt, nb])
+        leg = np.concatenate([np.zeros(sa.size, int), np.ones(st.size, int), np.full(sb.size, 2)])
+        tag, plan = np.full(s.size, -1), None
+    else:  # the upstream pass leaves its line at the foot of the reach for the dredging survey (leg 3)
+        plan = plan_dredge_survey(river, c, lambda v: _lines(river, c, np.asarray(v, float))[1])
+        sb1 = np.linspace(s_turn, plan.s_entry, int(np.ceil((plan.s_entry - s_turn) / 2.0)) + 1)
+        sb2 = np.linspace(plan.s_exit, s1, int(np.ceil((s1 - plan.s_exit) / 2.0)) + 1)[1:]
+        s = np.concatenate([sa, st, sb1, plan.s[1:], sb2])
+        n = np.concatenate([na, nt, _lines(river, c, sb1)[1], plan.n[1:], _lines(river, c, sb2)[1]])
+        leg = np.concatenate([np.zeros(sa.size, int), np.ones(st.size, int), np.full(sb1.size, 2),
+                              np.full(plan.s.size - 1, 3), np.full(sb2.size, 2)])
+        tag = np.concatenate([np.full(sa.size + st.size + sb1.size, -1), plan.tag[1:], np.full(sb2.size, -1)])
     x, y = river.to_xy(s, n)
     d = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
-    return s, n, x, y, d, leg
+    return s, n, x, y, d, leg, tag, plan
 
 
 def _leg_times(d, v):
@@ -94,7 +109,7 @@ def _leg_times(d, v):
 
 def simulate_track(river: River, c: SimConfig, rng: np.random.Generator) -> Track:
     """Plan and travel the day's path; every quantity on the ping grid (see :class:`Track`)."""
-    s_p, n_p, x_p, y_p, d_p, leg = _path(river, c)
+    s_p, n_p, x_p, y_p, d_p, leg, tag, plan = _path(river, c)
     # path azimuth at vertices (mean of the adjacent segment directions), unwrapped
     ex, ny = np.gradient(x_p), np.gradient(y_p)
     psi_p = np.unwrap(np.arctan2(ex, ny))
@@ -107,6 +122,7 @@ def simulate_track(river: River, c: SimConfig, rng: np.random.Generator) -> Trac
     s_p, n_p, psi_p = (np.insert(a, i_stop, v) for a, v in zip((s_p, n_p, psi_p), at_stop))
     ds_dd = np.insert(ds_dd, i_stop, -1.0)
     leg = np.insert(leg, i_stop, 0)
+    tag = np.insert(tag, i_stop, -1)
     d_p = np.insert(d_p, i_stop, d_stop)
 
     # speed plan in ground distance: cruise, slower in the turn, √-ramps to the stops (constant accel)
@@ -115,6 +131,12 @@ def simulate_track(river: River, c: SimConfig, rng: np.random.Generator) -> Trac
     d_t0, d_t1 = d_p[turn].min(), d_p[turn].max()
     bump = smoothstep((d_p - d_t0 + 150.0) / 150.0) * (1.0 - smoothstep((d_p - d_t1) / 150.0))
     v_w = vc * (1.0 - (1.0 - c.turn_speed_factor) * bump)
+    if plan is not None:  # the reach's lines at line speed, slower in their turns, 150 m to slow down and speed up
+        blk = leg == 3
+        d_b0, d_b1 = d_p[blk].min(), d_p[blk].max()
+        into = smoothstep((d_p - d_b0 + 150.0) / 150.0) * (1.0 - smoothstep((d_p - d_b1) / 150.0))
+        v_line = gaussian_filter1d(np.where(blk & (tag < 0), c.line_turn_speed_ms, c.line_speed_ms), 8.0)
+        v_w = v_w * (1.0 - into) + v_line * into
     ramp = vc**2 / (2.0 * c.acceleration_mps2)
     gap = np.min(np.abs(d_p[:, None] - np.array([0.0, d_stop, d_end])[None, :]), axis=1)
     rho = np.sqrt(np.clip(gap / ramp, 0.0, 1.0))
@@ -194,7 +216,16 @@ def simulate_track(river: River, c: SimConfig, rng: np.random.Generator) -> Trac
         "upstream_pass": (at(float(np.interp(d_t1, d_p, t_clock))), at(tb[-1])),
         "idle_end": (at(tb[-1]), at(total)),
     }
-    return Track(time, t_s, s, n, x, y, z, heading, pitch, roll, heave, squat, speed, vx, vy, ws, events)
+    lines = []
+    if plan is not None:
+        blk = leg == 3
+        events["dredge_survey"] = (at(float(t_clock[blk][0])), at(float(t_clock[blk][-1])))
+        for i, ln in enumerate(plan.lines):
+            on = np.flatnonzero(tag == i)
+            k0, k1 = np.searchsorted(d_t, d_p[on[0]]), np.searchsorted(d_t, d_p[on[-1]], "right") - 1
+            lines.append({"name": ln.name, "kind": ln.kind, "s": ln.s, "n": ln.n, "ping_first": int(k0),
+                          "ping_last": int(k1), "start": time[k0], "end": time[k1]})
+    return Track(time, t_s, s, n, x, y, z, heading, pitch, roll, heave, squat, speed, vx, vy, ws, events, lines, plan)
 
 
 def outage_span(track: Track, c: SimConfig):

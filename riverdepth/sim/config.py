@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import ConfigError
 
-__all__ = ["SimConfig", "TIDE_SPEEDS_DEG_PER_H", "MESSY"]
+__all__ = ["SimConfig", "TIDE_SPEEDS_DEG_PER_H", "MESSY", "DEMO"]
 
 #: Angular speeds of the tidal constituents used (degrees per hour).
 TIDE_SPEEDS_DEG_PER_H = {
@@ -131,6 +131,20 @@ class SimConfig:
     dgps_sigma_v_m: float = 1.0
     dgps_tau_s: float = 60.0
 
+    # --- dredging survey of a reach of the channel (off by default; see riverdepth.sim.dredge) --------------
+    dredge_survey_km: tuple[float, float] | None = None  # reach (from, to km) surveyed on the upstream pass
+    cross_spacing_m: float = 50.0        # cross-section lines every this much chainage
+    cross_run_in_m: float = 25.0         # ... from this far beyond the outermost top of slope to as far beyond the other
+    line_speed_ms: float = 2.2           # through-water speed on the reach's lines (~4.3 kn)
+    line_turn_speed_ms: float = 1.8      # in the turns between them
+    long_lines: tuple[str, ...] = ("axis", "left_toe", "right_toe")  # longitudinal lines (1 or 3 of these)
+    required_depth_m: float = 7.5        # template: required depth below CD
+    advance_maintenance_m: float = 0.5   # ... dredged this much deeper (design depth)
+    allowable_overdepth_m: float = 0.5   # ... and paid for down to this much below the design depth
+    template_step_m: float = 500.0       # template.csv rows: mean axis offset over this much chainage
+    volume_bin_m: float = 100.0          # truth/dredge_volumes.csv: volumes per this much chainage ...
+    volume_cell_m: float = 1.0           # ... on a lattice of this cell size in (chainage, offset)
+
     # --- messy day: everything a real day throws at the processing (all off here; see messy()) ------
     spike_fraction: float = 0.0          # of all pings: fish and weed, returns shallower than the bed, in bursts
     spike_burst: tuple[int, int] = (1, 5)          # burst length range, pings
@@ -171,6 +185,38 @@ class SimConfig:
         if not 0 <= self.gnss_common_fraction <= 1:
             raise ConfigError(f"SimConfig.gnss_common_fraction = {self.gnss_common_fraction} must be in [0, 1]")
         self._check_messy()
+        if self.dredge_survey_km is not None:
+            self._check_dredge()
+
+    def _check_dredge(self):
+        """The dredging-survey knobs: a reach of the dredged channel passed by the upstream pass."""
+        try:
+            a, b = (float(v) for v in self.dredge_survey_km)
+        except (TypeError, ValueError):
+            raise ConfigError(f"SimConfig.dredge_survey_km = {self.dredge_survey_km!r}: expected (from_km, to_km)") from None
+        if not (self.turn_km + 0.5 <= a and a + self.cross_spacing_m / 1000.0 <= b <= self.channel_end_km
+                and b + 0.5 <= self.end_km):
+            raise ConfigError(f"SimConfig.dredge_survey_km = {self.dredge_survey_km!r}: need turn_km + 0.5 "
+                              f"({self.turn_km + 0.5}) <= from < to <= channel_end_km ({self.channel_end_km}) and to "
+                              f"+ 0.5 <= end_km ({self.end_km}), at least one cross_spacing_m long")
+        for name in ("cross_spacing_m", "line_speed_ms", "template_step_m", "volume_bin_m", "volume_cell_m"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"SimConfig.{name} = {getattr(self, name)!r} must be > 0")
+        if not 20.0 <= self.cross_spacing_m <= 500.0:
+            raise ConfigError(f"SimConfig.cross_spacing_m = {self.cross_spacing_m}: need 20..500 m (the U-turn "
+                              "between cross lines has half this radius)")
+        if not 2 * self.current_amplitude_mps < self.line_turn_speed_ms <= self.line_speed_ms:
+            raise ConfigError(f"SimConfig.line_turn_speed_ms = {self.line_turn_speed_ms}: need twice the tidal current "
+                              f"({2 * self.current_amplitude_mps}) < it <= line_speed_ms ({self.line_speed_ms})")
+        if self.cross_run_in_m < 0:
+            raise ConfigError(f"SimConfig.cross_run_in_m = {self.cross_run_in_m} must be >= 0")
+        bad = sorted(set(self.long_lines) - {"axis", "left_toe", "right_toe"})
+        if bad or len(set(self.long_lines)) != len(self.long_lines) or len(self.long_lines) not in (1, 3):
+            raise ConfigError(f"SimConfig.long_lines = {self.long_lines!r}: expected 1 or 3 distinct names of "
+                              "'axis', 'left_toe', 'right_toe'")
+        if not 0 < self.required_depth_m or self.advance_maintenance_m < 0 or self.allowable_overdepth_m < 0:
+            raise ConfigError("SimConfig.required_depth_m must be > 0, advance_maintenance_m and "
+                              "allowable_overdepth_m >= 0")
 
     def _check_messy(self):
         """Ranges of the messy-day knobs (one message per bad knob, naming what is accepted)."""
@@ -206,6 +252,17 @@ class SimConfig:
         """
         return cls(**{**MESSY, **changes})
 
+    @classmethod
+    def demo(cls, **changes) -> "SimConfig":
+        """The day of ``riverdepth demo``: :data:`DEMO` knobs (a dredging survey of km 10–15 on the upstream
+        pass) on top of the defaults, then ``changes`` (e.g. ``seed=...``)."""
+        return cls(**{**DEMO, **changes})
+
+    @property
+    def dredging(self) -> bool:
+        """True when the day includes a dredging survey of a reach."""
+        return self.dredge_survey_km is not None
+
     @property
     def is_messy(self) -> bool:
         """True when any messy-day injection is on."""
@@ -226,3 +283,6 @@ MESSY = {
     "spike_fraction": 0.005, "float_stretches": 4, "outage_mode": "single", "outage_minutes": 30.0,
     "clock_jumps": ((0.45, -2.0),), "duplicate_stamps": 6, "garbage_bytes": 4096, "truncate_last_line": True,
 }
+
+#: The knobs :meth:`SimConfig.demo` turns on: the default day plus a dredging survey of the shoal's reach.
+DEMO = {"dredge_survey_km": (10.0, 15.0)}

@@ -17,7 +17,7 @@ from ..io.ppk import write_pos
 from ..io.tides import Gauge, write_tide_tables
 from .boat import Track, outage_span, simulate_track, vessel_to_enu
 from .config import SimConfig
-from . import messy
+from . import dredge, messy
 from .noise import ar1, bursts
 from .formats import nav_lines, pings_csv_text, sounder_lines, survey_toml_text, write_bytes, write_lines
 from .river import River
@@ -84,6 +84,46 @@ def _messy_truth(info: dict, status, c: SimConfig) -> dict:
         "dpt_sentences_damaged": 0,
     }
     return out
+
+
+def _write_dredge(out: Path, river: River, c: SimConfig, tr: Track, paths: dict) -> dict:
+    """The dredging survey's files: plan/lines.geojson and .csv, plan/template.csv, truth/lines.csv and
+    truth/dredge_volumes.csv; returns the "dredge_survey" section of truth.json."""
+    plan = tr.plan
+    paths["plan_geojson"] = out / "plan" / "lines.geojson"
+    atomic_write_text(paths["plan_geojson"], dredge.plan_geojson_text(river, plan.lines))
+    paths["plan_csv"] = out / "plan" / "lines.csv"
+    write_lines(paths["plan_csv"], dredge.plan_csv_lines(river, plan.lines))
+    rows = dredge.template_rows(river, c)
+    paths["template"] = out / "plan" / "template.csv"
+    atomic_write_text(paths["template"], rows.to_csv(index=False, lineterminator="\n"))
+    paths["truth_lines"] = out / "truth" / "lines.csv"
+    write_lines(paths["truth_lines"], dredge.truth_lines_csv(tr.lines))
+    vols = dredge.template_volumes(river.bed_cd, rows, curvature=river.curvature, bin_m=c.volume_bin_m,
+                                   cell_m=c.volume_cell_m)
+    paths["dredge_volumes"] = out / "truth" / "dredge_volumes.csv"
+    atomic_write_text(paths["dredge_volumes"], vols.to_csv(index=False, lineterminator="\n"))
+    kinds = [ln.kind for ln in plan.lines]
+    knobs = ("dredge_survey_km", "cross_spacing_m", "cross_run_in_m", "line_speed_ms", "line_turn_speed_ms",
+             "long_lines", "required_depth_m", "advance_maintenance_m", "allowable_overdepth_m", "template_step_m",
+             "volume_bin_m", "volume_cell_m")
+    return {
+        "knobs": {k: (list(v) if isinstance(v, tuple) else v) for k in knobs for v in [getattr(c, k)]},
+        "reach_m": [c.dredge_survey_km[0] * 1000.0, c.dredge_survey_km[1] * 1000.0],
+        "planned_lines": {"cross": kinds.count("cross"), "long": kinds.count("long")},
+        "cross_extent_from_axis_m": {"left": plan.extent_left_m, "right": plan.extent_right_m},
+        "top_of_slope_from_axis_m": {"left": plan.top_left_m, "right": plan.top_right_m},
+        "offset_convention": "positive to the left bank facing upstream (riverdepth's); the axis is at "
+                             "channel_offset_fraction x width",
+        "template_levels": "required: -required_depth_m CD; design: - advance_maintenance_m more; overdepth: - "
+                           "allowable_overdepth_m more; same toes, side slopes 1:side_slope",
+        "volumes": "truth/dredge_volumes.csv: bed above each level per volume_bin_m, midpoint rule on "
+                   "volume_cell_m cells in (s, n), plan area x (1 + curvature x offset)",
+        "totals_m3": {k: round(float(vols[k].sum()), 1) for k in
+                      ("volume_above_required_m3", "volume_above_design_m3", "volume_above_overdepth_m3")},
+        "files": {k: str(paths[k].relative_to(out)) for k in
+                  ("plan_geojson", "plan_csv", "template", "truth_lines", "dredge_volumes")},
+    }
 
 
 def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> SimResult:
@@ -247,6 +287,8 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
     paths["pings"] = out / "truth" / "pings.csv"
     atomic_write_text(paths["pings"], pings_csv_text(tr.time, xt, yt, st, ot, bed, ws_t, tide_t, cd_t, status))
 
+    dredge_stats = _write_dredge(out, river, c, tr, paths) if c.dredging else None
+
     counts = {"pings": int(n_ping), "good": int((status == "good").sum()), "dropout": int(drop.sum()),
               "dropout_zero": int(zero.sum()), "second_echo": int(echo.sum())}
     stats = {
@@ -282,6 +324,8 @@ def simulate_day(outdir, config: SimConfig = SimConfig(), *, progress=None) -> S
         "tide": {"lag_at_gauges_h": [round(float(river.tide_lag_s(g.chainage_m)) / 3600.0, 4) for g in river.gauges],
                  "tables_span_utc": [_iso_ms(t_lo), _iso_ms(t_hi)]},
     }
+    if dredge_stats is not None:
+        stats["dredge_survey"] = dredge_stats
     if c.is_messy:
         stats["counts"].update({k: int((status == k).sum()) for k in ("spike", "float_fix", "single_fix", "duplicate_time")})
         messy_info["float_fixes"] = [{"first_epoch_utc": _iso_ms(a), "last_epoch_utc": _iso_ms(b),

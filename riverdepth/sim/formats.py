@@ -122,11 +122,15 @@ def survey_toml_text(c, end_utc) -> str:
     date = str(np.datetime64(c.start_utc, "D"))
     d1 = str(np.datetime64(end_utc, "D"))
     span = date if d1 == date else f"{date}/{d1[8:10]}"
+    # a dredging survey: its planned lines, and the channel template the volumes are computed against
+    plan = '\nplan = "plan/lines.geojson"   # planned survey lines' if c.dredging else ""
+    dredge = ('\n[dredge]\ntemplate = "plan/template.csv"   # channel template of the dredged reach\n'
+              if c.dredging else "")
     return f"""# riverdepth survey configuration — simulated demo day (riverdepth simulate, seed {c.seed})
 [survey]
 name = "Demo river, simulated survey {span}"
 crs = "auto"            # "auto" = UTM zone of the survey, or e.g. "EPSG:32750"
-date = "{date}"     # UTC date of the first record (for time-only sentences)
+date = "{date}"     # UTC date of the first record (for time-only sentences){plan}
 
 [gnss]
 port_pos = "raw/gnss_port.pos"
@@ -160,4 +164,4 @@ max_depth_m = 60.0
 
 [truth]
 dir = "truth"
-"""
+{dredge}"""

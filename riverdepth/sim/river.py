@@ -173,11 +173,18 @@ class River:
         """Offset (m) of the dredged channel's centre line."""
         return self.config.channel_offset_fraction * self.width(s)
 
-    def bed_cd(self, s, n):
-        """True bed height above CD (m, negative below CD) at chainage s, offset n (m)."""
-        c = self.config
+    def natural_bed_cd(self, s, n):
+        """The bed without the dredged channel and the shoal (m above CD) at chainage s, offset n (m)."""
         s, n = np.broadcast_arrays(np.asarray(s, float), np.asarray(n, float))
-        sc = np.clip(s, 0.0, self.length_m)
+        return self._natural(n, np.clip(s, 0.0, self.length_m))
+
+    def channel_cut_cd(self, s, n):
+        """The dredged channel's surface (m above CD): flat bed, 1:slope sides, a 1:20 ramp past its end."""
+        s, n = np.broadcast_arrays(np.asarray(s, float), np.asarray(n, float))
+        return self._cut(s, n, np.clip(s, 0.0, self.length_m))
+
+    def _natural(self, n, sc):
+        c = self.config
         half = 0.5 * self.width(sc)
         eta = n / half
         # thalweg shifted towards the outer bank (left when the river turns right going upstream)
@@ -194,12 +201,21 @@ class River:
         # dunes on the natural bed, crests slightly oblique, fading towards the banks
         ph = 2 * np.pi * (np.interp(sc, self._sg, self._dune_phase) + 0.15 * n / 90.0)
         dunes = (np.sin(ph) + 0.25 * np.sin(2 * ph + 0.5)) / 1.1
-        z = z + c.dune_amplitude_m * dunes * np.clip(1.0 - a**4, 0.0, 1.0)
-        # dredged channel: flat bed, 1:slope sides, ending with a 1:20 ramp
+        return z + c.dune_amplitude_m * dunes * np.clip(1.0 - a**4, 0.0, 1.0)
+
+    def _cut(self, s, n, sc):
+        c = self.config
         d = np.abs(n - self.channel_centre(sc))
-        zc = (c.channel_level_cd_m + np.maximum(d - 0.5 * c.channel_width_m, 0.0) / c.channel_side_slope
-              + np.maximum(s - c.channel_end_km * 1000.0, 0.0) / 20.0)
-        z = np.minimum(z, zc)
+        return (c.channel_level_cd_m + np.maximum(d - 0.5 * c.channel_width_m, 0.0) / c.channel_side_slope
+                + np.maximum(s - c.channel_end_km * 1000.0, 0.0) / 20.0)
+
+    def bed_cd(self, s, n):
+        """True bed height above CD (m, negative below CD) at chainage s, offset n (m)."""
+        c = self.config
+        s, n = np.broadcast_arrays(np.asarray(s, float), np.asarray(n, float))
+        sc = np.clip(s, 0.0, self.length_m)
+        # dredged channel (:meth:`channel_cut_cd`) cut into the natural bed
+        z = np.minimum(self._natural(n, sc), self._cut(s, n, sc))
         # shoal: the bed rises to shoal_level_cd_m where it was deeper
         g = np.exp(-(((s - c.shoal_km * 1000.0) / (c.shoal_length_km * 1000.0)) ** 2))
         return z + g * np.maximum(c.shoal_level_cd_m - z, 0.0)

@@ -45,7 +45,7 @@ CASES = [
      "{S}/survey.toml: not valid TOML (… (at line 2, column 8))"),
     ("unknown-section", lambda f: _edit(f, "[survey]", "[surveyy]\n[survey]"),
      "{S}/survey.toml: unknown section [surveyy] (known: survey, gnss, sounder, vessel, centreline, tide, qc, truth, "
-     "products)"),
+     "products, dredge)"),
     ("unknown-key", lambda f: _edit(f, "latency_s = 0.35", "latancy_s = 0.35"),
      "{S}/survey.toml: unknown key sounder.latancy_s (known in [sounder]: log, latency_s, sentence, "
      "beam_half_angle_deg, nominal_sound_speed_ms, sound_speed_ms, water_temperature_c, salinity_psu)"),

@@ -7,10 +7,9 @@ import json
 import re
 
 import matplotlib
-import numpy as np
+import pandas as pd
 import pytest
 
-from riverdepth.sim import River, SimConfig
 from tests.paths import NOTEBOOKS as NOTEBOOK_DIR
 
 NOTEBOOKS = sorted(NOTEBOOK_DIR.glob("*.ipynb"))
@@ -22,32 +21,26 @@ def survey(demo_survey):
     return demo_survey
 
 
-def _true_shoal(design_depth_m, km, offset_m, cell_m=5.0):
-    """Area (ha) and volume (m³) of the simulated river's bed above ``design_depth_m`` below CD in the channel box."""
-    river = River(SimConfig())  # the demo's day
-    s, n = np.meshgrid(np.arange(km[0] * 1000, km[1] * 1000, cell_m), np.arange(*offset_m, cell_m))
-    depth = -river.bed_cd(s.ravel(), n.ravel())
-    shoal = depth < design_depth_m
-    return shoal.sum() * cell_m ** 2 / 1e4, ((design_depth_m - depth[shoal]) * cell_m ** 2).sum()
-
-
 def check_dredging_first_look(out, scope, survey):
-    """The counts it prints are summary.json's, and the shoal it finds above the design depth is the simulator's
-    km-12.5 shoal: its area within 10 % of the true bed's, its volume 70–105 % (the gridded surface smooths the
-    shoal's top; measured 94 % and 77 %)."""
+    """What it prints is the dredging products': the template's rows, the grid's required volume with its range
+    and coverage as volumes.csv has them, within 3 % of the simulator's true volume above the required-depth
+    template (measured +0.2 %); the least controlling depth is the shallowest shoal's (4.48 m at km 12.5)."""
+    template = scope["template"]
+    m = re.search(r"^template: (\d+) rows, km ([\d.]+)–([\d.]+), required depth ([\d.]+) m below CD$", out, re.M)
+    assert m and int(m[1]) == len(template) == 10 and (float(m[2]), float(m[3])) == (10.0, 15.0), out
+    m = re.search(r"^required \(grid\): ([\d,]+) m³, 95 % range ([\d,]+)–([\d,]+) m³, footprint ([\d.]+)% surveyed, "
+                  r"([\d.]+)% interpolated, ([\d.]+)% not covered$", out, re.M)
+    assert m, out
+    volume, low, high = (float(v.replace(",", "")) for v in m.groups()[:3])
     summary = json.loads((survey / "out" / "summary.json").read_text())
-    m = re.search(r"^(\d+) soundings, (\d+) accepted; CRS (\S+)$", out, re.M)
-    assert m, out
-    assert (int(m[1]), int(m[2]), m[3]) == (summary["pings"]["soundings_layer"], summary["pings"]["usable"],
-                                            summary["crs"])
-    m = re.search(r"^([\d.]+) ha of the channel shallower than ([\d.]+) m below CD in km ([\d.]+)–([\d.]+); "
-                  r"volume above design depth ≈ ([\d,]+) m³", out, re.M)
-    assert m, out
-    area_ha, volume_m3 = float(m[1]), float(m[5].replace(",", ""))
-    assert float(m[2]) == scope["DESIGN_DEPTH_M"] and (float(m[3]), float(m[4])) == scope["CHANNEL_KM"]
-    true_ha, true_m3 = _true_shoal(scope["DESIGN_DEPTH_M"], scope["CHANNEL_KM"], scope["CHANNEL_OFFSET_M"])
-    assert true_ha > 10 and area_ha == pytest.approx(true_ha, rel=0.10)
-    assert 0.70 * true_m3 <= volume_m3 <= 1.05 * true_m3
+    grid = summary["dredge"]["volumes"]["grid"]["required"]
+    assert volume == pytest.approx(grid["volume_m3"], abs=0.5) and low < volume < high
+    assert float(m[4]) + float(m[5]) >= 95.0
+    truth = pd.read_csv(survey / "truth" / "dredge_volumes.csv", comment="#")
+    assert volume == pytest.approx(truth.volume_above_required_m3.sum(), rel=0.03)
+    m = re.search(r"^least controlling depth ([\d.]+) m below CD in km ([\d.]+)–([\d.]+);", out, re.M)
+    assert m and float(m[2]) <= 12.5 <= float(m[3]), out
+    assert float(m[1]) == pytest.approx(summary["dredge"]["shoals"]["shallowest"]["least_depth_cd_m"], abs=0.0101)  # both rounded to 2 decimals
 
 
 #: what each notebook's printed output must say (a notebook without an entry only has to run and print)

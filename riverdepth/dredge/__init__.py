@@ -1,0 +1,24 @@
+"""Dredging planning: the template, volumes per category by three methods (grid, TIN, average end area),
+shoals, channel condition and their layers (see docs/architecture.md and each module's docstring)."""
+
+from .layers import template_layers, volume_polygons
+from .pieces import reach_pieces
+from .run import DredgeResult, dredge_summary, run_dredge
+from .shoals import QUARTERS, channel_condition, find_shoals
+from .template import BAND_NAMES, TEMPLATE_COLUMNS, Template, read_template
+from .volumes import (
+                      CATEGORIES,
+                      VOLUME_COLUMNS,
+                      aea_volumes,
+                      category_thickness,
+                      grid_volumes,
+                      non_pay_volumes,
+                      section_profiles,
+                      tidy_volumes,
+                      tin_volumes,
+)
+
+__all__ = ["Template", "read_template", "TEMPLATE_COLUMNS", "BAND_NAMES", "CATEGORIES", "VOLUME_COLUMNS", "QUARTERS",
+           "reach_pieces", "category_thickness", "grid_volumes", "tin_volumes", "aea_volumes", "non_pay_volumes",
+           "section_profiles", "tidy_volumes", "find_shoals", "channel_condition", "template_layers",
+           "volume_polygons", "run_dredge", "DredgeResult", "dredge_summary"]

@@ -1,0 +1,83 @@
+"""The dredging products of the demo day (its survey.toml names plan/template.csv), and `riverdepth dredge`
+redoing them from the output folder: the same numbers, the files' content, the report's section."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import numpy as np
+import pandas as pd
+import pyogrio
+import pytest
+
+from riverdepth.cli import main
+from riverdepth.dredge import CATEGORIES
+from tests.images import ink, png_size
+
+
+@pytest.fixture(scope="module")
+def redone(demo_survey, tmp_path_factory):
+    """`riverdepth dredge demo-survey/out --template plan/template.csv -o DIR` (the demo folder untouched)."""
+    dest = tmp_path_factory.mktemp("dredge")
+    code = main(["dredge", str(demo_survey / "out"), "--template", str(demo_survey / "plan" / "template.csv"),
+                 "-o", str(dest), "-q"])
+    assert code == 0
+    return dest
+
+
+def test_process_writes_the_dredging_products(demo_survey):
+    """`process` with [dredge] template writes volumes, shoals, condition, a GeoPackage and three figures; the
+    summary's totals are volumes.csv's, every row states its coverage, and the report shows the section."""
+    out = demo_survey / "out"
+    d = json.loads((out / "summary.json").read_text())["dredge"]
+    volumes = pd.read_csv(out / "dredge" / "volumes.csv")
+    assert set(volumes.method) == {"grid", "tin", "aea"} and set(volumes.category) == set(CATEGORIES)
+    shares = volumes[["surveyed_share", "interpolated_share", "uncovered_share"]].sum(axis=1)
+    assert np.allclose(shares, 1.0, atol=1.5e-3)  # three shares, each rounded to 3 decimals in the CSV
+    total = volumes[volumes.level == "total"]
+    for r in total.itertuples():
+        assert d["volumes"][r.method][r.category]["volume_m3"] == pytest.approx(r.volume_m3, abs=0.06)
+        assert r.volume_low_m3 <= r.volume_m3 <= r.volume_high_m3
+        # the reaches add up to the total
+        part = volumes[(volumes.level == "reach") & (volumes.method == r.method) & (volumes.category == r.category)]
+        assert part.volume_m3.sum() == pytest.approx(r.volume_m3, abs=5e-4 * len(part) + 1e-6)  # CSV: 3 decimals
+    layers = {name for name, _ in pyogrio.list_layers(out / "dredge" / "dredge.gpkg")}
+    assert {"template_toe", "template_top", "template_reach", "dredge_shoals", "dredge_volumes"} <= layers
+    for key in ("cut_thickness", "reach_volumes", "sections"):
+        png = out / "dredge" / d["files"][key]
+        assert png_size(png)[0] > 1000 and ink(png) > 0.02, key
+    html = (out / "report.html").read_text(encoding="utf-8")
+    section = html[html.index("<section id='dredge'>"):]
+    section = section[:section.index("</section>")]
+    grid = d["volumes"]["grid"]["required"]
+    assert f"{grid['volume_m3']:,.0f}" in section and f"{d['shoals']['count']} shoals" in section
+    assert len(re.findall(r"<img ", section)) == 3
+
+
+def test_dredge_command_redoes_them_from_the_folder(demo_survey, redone):
+    """`riverdepth dredge` on the output folder (bed_surface.tif and the soundings layer read back) gives the
+    volumes `process` computed, shoals and condition alike (the layer's TVU is rounded to 0.1 mm, which moves
+    the TIN's and AEA's 95 % ranges by up to 0.5 m³; measured 0.45 m³)."""
+    mine = pd.read_csv(redone / "volumes.csv")
+    theirs = pd.read_csv(demo_survey / "out" / "dredge" / "volumes.csv")
+    assert len(mine) == len(theirs) and list(mine.columns) == list(theirs.columns)
+    ranges = ["volume_low_m3", "volume_high_m3"]
+    pd.testing.assert_frame_equal(mine.drop(columns=ranges), theirs.drop(columns=ranges), check_exact=False,
+                                  atol=0.0011, rtol=0)
+    pd.testing.assert_frame_equal(mine[ranges], theirs[ranges], check_exact=False, atol=0.5, rtol=3e-5)
+    for name in ("shoals.csv", "condition.csv"):
+        pd.testing.assert_frame_equal(pd.read_csv(redone / name), pd.read_csv(demo_survey / "out" / "dredge" / name),
+                                      check_exact=False, atol=0.002, rtol=1e-5)
+
+
+def test_bad_template_is_one_line(demo_survey, tmp_path, capsys):
+    """A template row with a negative width is refused with a one-line message naming the file and row."""
+    bad = tmp_path / "template.csv"
+    text = (demo_survey / "plan" / "template.csv").read_text().splitlines()
+    cells = text[1].split(",")
+    cells[3] = "-150.0"
+    bad.write_text("\n".join([text[0], ",".join(cells), *text[2:]]) + "\n")
+    code = main(["dredge", str(demo_survey / "out"), "--template", str(bad), "-o", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and str(bad) in err and "bottom_width_m" in err, err
