@@ -87,7 +87,7 @@ def _messy_truth(info: dict, status, c: SimConfig) -> dict:
 
 
 def _write_dredge(out: Path, river: River, c: SimConfig, tr: Track, paths: dict) -> dict:
-    """The dredging survey's files: plan/lines.geojson and .csv, plan/template.csv, truth/lines.csv and
+    """The dredging survey's files: plan/lines.geojson and .csv, template.csv, truth/lines.csv and
     truth/dredge_volumes.csv; returns the "dredge_survey" section of truth.json."""
     plan = tr.plan
     paths["plan_geojson"] = out / "plan" / "lines.geojson"
@@ -95,7 +95,7 @@ def _write_dredge(out: Path, river: River, c: SimConfig, tr: Track, paths: dict)
     paths["plan_csv"] = out / "plan" / "lines.csv"
     write_lines(paths["plan_csv"], dredge.plan_csv_lines(river, plan.lines))
     rows = dredge.template_rows(river, c)
-    paths["template"] = out / "plan" / "template.csv"
+    paths["template"] = out / "template.csv"
     atomic_write_text(paths["template"], rows.to_csv(index=False, lineterminator="\n"))
     paths["truth_lines"] = out / "truth" / "lines.csv"
     write_lines(paths["truth_lines"], dredge.truth_lines_csv(tr.lines))

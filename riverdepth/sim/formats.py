@@ -124,7 +124,7 @@ def survey_toml_text(c, end_utc) -> str:
     span = date if d1 == date else f"{date}/{d1[8:10]}"
     # a dredging survey: its planned lines, and the channel template the volumes are computed against
     plan = '\nplan = "plan/lines.geojson"   # planned survey lines' if c.dredging else ""
-    dredge = ('\n[dredge]\ntemplate = "plan/template.csv"   # channel template of the dredged reach\n'
+    dredge = ('\n[dredge]\ntemplate = "template.csv"   # channel template of the dredged reach\n'
               if c.dredging else "")
     return f"""# riverdepth survey configuration — simulated demo day (riverdepth simulate, seed {c.seed})
 [survey]

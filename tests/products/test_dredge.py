@@ -1,4 +1,4 @@
-"""The dredging products of the demo day (its survey.toml names plan/template.csv), and `riverdepth dredge`
+"""The dredging products of the demo day (its survey.toml names template.csv), and `riverdepth dredge`
 redoing them from the output folder: the same numbers, the files' content, the report's section."""
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ from tests.images import ink, png_size
 
 @pytest.fixture(scope="module")
 def redone(demo_survey, tmp_path_factory):
-    """`riverdepth dredge demo-survey/out --template plan/template.csv -o DIR` (the demo folder untouched)."""
+    """`riverdepth dredge demo-survey/out --template template.csv -o DIR` (the demo folder untouched)."""
     dest = tmp_path_factory.mktemp("dredge")
-    code = main(["dredge", str(demo_survey / "out"), "--template", str(demo_survey / "plan" / "template.csv"),
+    code = main(["dredge", str(demo_survey / "out"), "--template", str(demo_survey / "template.csv"),
                  "-o", str(dest), "-q"])
     assert code == 0
     return dest
@@ -74,7 +74,7 @@ def test_dredge_command_redoes_them_from_the_folder(demo_survey, redone):
 def test_bad_template_is_one_line(demo_survey, tmp_path, capsys):
     """A template row with a negative width is refused with a one-line message naming the file and row."""
     bad = tmp_path / "template.csv"
-    text = (demo_survey / "plan" / "template.csv").read_text().splitlines()
+    text = (demo_survey / "template.csv").read_text().splitlines()
     cells = text[1].split(",")
     cells[3] = "-150.0"
     bad.write_text("\n".join([text[0], ",".join(cells), *text[2:]]) + "\n")

@@ -85,7 +85,7 @@ def test_cross_lines_reach_beyond_the_tops_of_slope(dredge_sim):
 
 def test_template_rows_match_the_channel(dredge_sim):
     out, river = dredge_sim.outdir, dredge_sim.river
-    rows = pd.read_csv(out / "plan" / "template.csv")
+    rows = pd.read_csv(out / "template.csv")
     assert tuple(rows.columns) == TEMPLATE_COLUMNS
     assert rows.from_chainage_m.iloc[0] == 5000.0 and rows.to_chainage_m.iloc[-1] == 5500.0
     assert (rows.from_chainage_m.iloc[1:].to_numpy() == rows.to_chainage_m.iloc[:-1].to_numpy()).all()
