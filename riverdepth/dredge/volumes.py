@@ -119,14 +119,18 @@ def _grid_values(grid, x, y, names):
     return out
 
 
+def _grid_pieces(grid, centreline, template: Template, reach_m: float):
+    """Each reach piece with its lattice on ``grid``'s own cells."""
+    t = grid.transform
+    for _, p in reach_pieces(template, reach_m).iterrows():
+        yield p, piece_lattice(centreline, template, p, abs(t.a), origin=(t.c, t.f))
+
+
 def grid_volumes(grid, centreline, template: Template, *, reach_m: float = 100.0,
                  coverage_min: float = 0.95) -> pd.DataFrame:
     """Volumes of the ``grid`` method (see the module docstring) as a tidy table (:data:`VOLUME_COLUMNS`)."""
-    pieces = reach_pieces(template, reach_m)
-    t = grid.transform
     recs = []
-    for _, p in pieces.iterrows():
-        lat = piece_lattice(centreline, template, p, abs(t.a), origin=(t.c, t.f))
+    for p, lat in _grid_pieces(grid, centreline, template, reach_m):
         v = _grid_values(grid, lat.x, lat.y, ("depth_cd_m", "uncertainty_m", "coverage"))
         bed = v["depth_cd_m"]
         covered = np.isfinite(bed) & np.isin(v["coverage"], (1, 2))
@@ -329,11 +333,8 @@ def non_pay_volumes(before, after, centreline, template: Template, *, reach_m: f
     ``before`` and an ``after`` bed grid, t = max(0, z_after − max(z_before, d_ao)), on the ``after`` grid's
     cells (``before`` sampled at their centres). Surveyed where both grids are surveyed, uncovered where either
     is missing. The ±U range combines the two grids' uncertainties in quadrature (independent surveys)."""
-    pieces = reach_pieces(template, reach_m)
-    t = after.transform
     recs = []
-    for _, p in pieces.iterrows():
-        lat = piece_lattice(centreline, template, p, abs(t.a), origin=(t.c, t.f))
+    for p, lat in _grid_pieces(after, centreline, template, reach_m):
         va = _grid_values(after, lat.x, lat.y, ("depth_cd_m", "uncertainty_m", "coverage"))
         vb = _grid_values(before, lat.x, lat.y, ("depth_cd_m", "uncertainty_m", "coverage"))
         covered = (np.isfinite(va["depth_cd_m"]) & np.isfinite(vb["depth_cd_m"]) & np.isin(va["coverage"], (1, 2))

@@ -117,7 +117,7 @@ def plot_dredge_sections(grid, centreline, template, shoals, path, *, count: int
         s = np.full(n.size, s0)
         x, y = centreline.point_at(s, n)
         bed = grid.sample("depth_cd_m", x, y)
-        d = template.depths(s, n, row=r)
+        d = {k: np.where(v >= 0, v, np.nan) for k, v in template.depths(s, n, row=r).items()}  # up to CD
         ax.fill_between(n, d["advance_maintenance"], d["allowable_overdepth"], color=CATEGORY_COLOURS[
             "allowable_overdepth"], label="allowable overdepth (paid)")
         ax.fill_between(n, d["required"], d["advance_maintenance"], color=CATEGORY_COLOURS["advance_maintenance"],
