@@ -18,17 +18,11 @@ _LABELS = {"required": "required (above the required depth)", "advance_maintenan
            "allowable_overdepth": "allowable overdepth", "non_pay": "non-pay"}
 
 
-def _cell_channel(grid, centreline):
-    """Channel coordinates (s, n) of every grid cell centre, from the grid (NaN off the surface)."""
-    return np.asarray(grid.chainage_m, float), np.asarray(grid.offset_m, float)
-
-
 def plot_cut_thickness(grid, centreline, template, layers: dict, path, *, title: str = "") -> None:
     """Plan of the thickness (m) of bed above the required-depth template, cell by cell, over the template's
     toes and tops of slope; cells without a bed surface are left blank (not zero)."""
     plt = _pyplot()
-    s, n = _cell_channel(grid, centreline)
-    d_req = template.depths(s, n)["required"]
+    d_req = template.depths(grid.chainage_m, grid.offset_m)["required"]  # cell centres in channel coordinates
     cut = np.where(np.isfinite(d_req), np.maximum(d_req - grid.bands["depth_cd_m"], 0.0), np.nan)
     cut = np.where(cut > 0, cut, np.nan)
     x, y = grid.xy()
@@ -85,11 +79,9 @@ def plot_reach_volumes(volumes: pd.DataFrame, path, *, title: str = "") -> None:
     ax.legend(fontsize=8, ncol=2)
     ax.grid(alpha=0.3)
     ax.set_title(title or "dredge volume per reach", fontsize=10)
-    covered = pieces.surveyed_share.to_numpy(float) + pieces.interpolated_share.to_numpy(float)
     ax2.bar(mid, pieces.surveyed_share, width, color="#2b8cbe", label="surveyed")
     ax2.bar(mid, pieces.interpolated_share, width, bottom=pieces.surveyed_share, color="#a6bddb",
             label="interpolated")
-    ax2.plot(mid, covered, ".", ms=0)  # keeps the axis scaled to the data
     ax2.set_ylim(0, 1.05)
     ax2.set_ylabel("footprint covered")
     ax2.set_xlabel("chainage (km from the mouth)")
