@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..dredge import read_template, run_dredge
+from ..dredge import Template, run_dredge
 from ..io.atomic import atomic_write_text
 from ..io.gpkg import write_gpkg
 from .dredge_figures import plot_cut_thickness, plot_dredge_sections, plot_reach_volumes
@@ -46,17 +46,16 @@ _DESCRIPTIONS = {
 }
 
 
-def dredge_products(template_path, grid, soundings: pd.DataFrame, centreline, folder, *, reach_m: float,
+def dredge_products(template: Template, grid, soundings: pd.DataFrame, centreline, folder, *, reach_m: float,
                     condition_reach_m: float, coverage_min: float, title: str = "") -> dict:
     """Dredging volumes, shoals and channel condition of a surveyed day against the template at
-    ``template_path``; writes them into ``folder`` (``dredge/`` of an output folder) and returns the summary
+    ``template`` (:func:`riverdepth.dredge.read_template`); writes them into ``folder`` (``dredge/`` of an output folder) and returns the summary
     entry (``files``: the written files relative to ``folder``).
 
     ``soundings``: the day's soundings (x, y, chainage_m, offset_m, depth_cd_m, accepted, tvu_m and, when
     the day was split into survey lines, survey_line and line_kind): the accepted ones feed the TIN, those of
     cross-section lines the average end areas.
     """
-    template = read_template(template_path)
     acc = soundings[soundings["accepted"].to_numpy(bool) & np.isfinite(soundings["depth_cd_m"].to_numpy(float))]
     cross = None
     if "line_kind" in acc and (acc["line_kind"] == "cross").any():
@@ -71,7 +70,7 @@ def dredge_products(template_path, grid, soundings: pd.DataFrame, centreline, fo
         index=False, float_format="%.3f"))
     atomic_write_text(paths["condition"], res.condition.to_csv(index=False, float_format="%.3f"))
     write_gpkg(paths["gpkg"], res.layers, descriptions=_DESCRIPTIONS,
-               metadata={"title": f"{title}: dredging against {Path(template_path).name}", **res.summary})
+               metadata={"title": f"{title}: dredging against {Path(template.source).name}", **res.summary})
     label = f"{title}: " if title else ""
     plot_cut_thickness(grid, centreline, template, res.layers, paths["cut_thickness"],
                        title=f"{label}cut above the required depth")
@@ -83,5 +82,5 @@ def dredge_products(template_path, grid, soundings: pd.DataFrame, centreline, fo
         log.warning("dredging: %d volume rows have less than %.0f %% of their footprint covered "
                     "(see %s: uncovered_share); their volumes leave that part out", len(short), 100 * coverage_min,
                     paths["volumes"])
-    return {**res.summary, "template_file": str(template_path),
+    return {**res.summary, "template_file": str(template.source),
             "files": dict(DREDGE_FILES)}

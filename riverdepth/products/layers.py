@@ -86,13 +86,7 @@ def targets(result, settings: ProductsSettings) -> tuple[pd.DataFrame, pd.DataFr
 
 def pass_names(result) -> dict[int, str]:
     """Pass number → its name in summary.json (``"1 downstream"``)."""
-    names = {}
-    for key in (result.summary or {}).get("passes", {}):
-        try:
-            names[int(str(key).split()[0])] = str(key)
-        except ValueError:
-            pass
-    return names
+    return {int(str(key).split()[0]): str(key) for key in (result.summary or {}).get("passes", {})}
 
 
 def approach_table(result, targets: pd.DataFrame) -> pd.DataFrame:

@@ -129,7 +129,7 @@ def redredge(outdir, template, *, dest=None, reach_m: float | None = None, condi
     updated; with ``dest`` only that folder is written. Unset settings keep the survey's ``[dredge]`` ones.
     Returns the dredge summary."""
     outdir = Path(outdir)
-    read_template(template)  # a bad template is refused before the folder is read
+    template = read_template(template)  # a bad template is refused before the folder is read
     soundings, centreline, _, summary = read_back(outdir)
     grid = read_bed_surface(outdir, centreline, summary)
     d = dict(((summary.get("provenance") or {}).get("config") or {}).get("dredge") or {})

@@ -29,6 +29,7 @@ from pathlib import Path
 import pandas as pd
 
 from .. import __version__
+from ..dredge import read_template
 from ..flags import Flag
 from ..io.atomic import atomic_write_text
 from ..io.gpkg import write_gpkg
@@ -97,7 +98,7 @@ def write_products(result, outdir, *, products=None) -> dict[str, Path]:
     if dredge.template is not None and grid is not None:
         t0 = time.perf_counter()
         paths["dredge"] = outdir / DREDGE_DIR
-        summary["dredge"] = dredge_products(dredge.template, grid, result.soundings, result.centreline,
+        summary["dredge"] = dredge_products(read_template(dredge.template), grid, result.soundings, result.centreline,
                                             paths["dredge"], reach_m=dredge.reach_m,
                                             condition_reach_m=dredge.condition_reach_m,
                                             coverage_min=dredge.coverage_min, title=str(summary.get("survey", "")))
