@@ -14,7 +14,9 @@
 
 from __future__ import annotations
 
+import copy
 import logging
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -238,72 +240,152 @@ def estimate_latency(time, depth, height, *, usable=None, chainage=None, offset=
     have_passes = chainage is not None and offset is not None and passes is not None
     if method == "passes" and not have_passes:
         raise ConfigError("estimate_latency: method 'passes' needs chainage, offset and passes per sounding")
+    shifts = _Shifts(t, window_s)
     if have_passes and method in ("auto", "passes"):
         s, n, p = (np.asarray(a)[order] for a in (chainage, offset, passes))
-        sums, counts, blocks = _pass_misfits(t, d, h, s.astype(float), n.astype(float), p, scan, max_pair_offset_m, block_m)
-        paired = int(counts[:, int(np.argmin(np.abs(scan)))].sum())
-        if paired >= min_pairs:
+        pairs, paired = _pass_pairs(shifts, d, h, s.astype(float), n.astype(float), p, scan, max_pair_offset_m)
+        if paired >= min_pairs:  # decided before the scan: the pairs are chosen at the offset nearest zero
+            sums, counts, blocks = _pass_misfits(shifts, d, h, s.astype(float), pairs, scan, block_m)
             return _finish(scan, sums, counts, blocks, "passes", n_boot, seed)
         if method == "passes":
             raise ConfigError(f"estimate_latency: only {paired} soundings have another pass within {max_pair_offset_m} m "
                               f"at the same chainage (need min_pairs = {min_pairs}); passes on separate lines: "
                               "use method='heave'")
-    sums, counts, blocks = _heave_misfits(t, d, h, scan, window_s, block_s)
+    sums, counts, blocks = _heave_misfits(shifts, d, h, scan, block_s)
     return _finish(scan, sums, counts, blocks, "heave", n_boot, seed)
 
 
-def _shifted(t, values, delta_s):
-    """``values`` (sampled at sorted unique ``t``) read at ``t − delta_s``; NaN across gaps > 1 s."""
-    shift = np.timedelta64(int(round(delta_s * 1e9)), "ns")
-    out, ok = timebase.interp_at(t, values, t - shift, max_gap_s=1.0)
-    out[~ok] = np.nan
-    return out
+class _Shifts:
+    """Series sampled at the sorted unique ping times ``t`` read at ``t − δ`` for one trial offset after another.
+
+    What does not depend on δ is done once: the seconds, the gaps, the bounds of each ping's running-mean
+    window. :meth:`read` is linear interpolation that never bridges a gap of more than 1 s
+    (:func:`timebase.interp_at`); :meth:`highpass` is :func:`motion.heave_from_height` over ``window_s``
+    (the same sums: the window's finite samples are counted by cumulative sums over all pings, zeros in
+    place of the others, which leaves every partial sum unchanged).
+    """
+
+    def __init__(self, t, window_s: float):
+        self.ns = (t - t[0]).astype(np.int64)
+        self.ts = seconds_since(t, t[0])
+        dt = np.diff(self.ts)
+        self.step = np.r_[1.0, dt]                    # ts[j] − ts[j−1], the interpolation's denominator at j
+        self.bridged = np.r_[False, dt <= 1.0]        # no gap between ping j−1 and ping j
+        self.lo = np.searchsorted(self.ts, self.ts - window_s / 2, "left")
+        self.hi = np.searchsorted(self.ts, self.ts + window_s / 2, "right")
+        self._padded = np.r_[-np.inf, self.ts, np.inf]
+        self._walk_s = 2.0 * float(np.median(dt)) if dt.size else 0.0
+        self._last: tuple[float, np.ndarray] | None = None
+
+    def _after(self, tq, delta_s: float) -> np.ndarray:
+        """Index of the first ping after each query time (``searchsorted(ts, tq, "right")``).
+
+        Walked from the previous offset's answer when the offsets are close: the scan's next offset moves each
+        answer by a ping or two, and a walk of a few vectorised steps is ~10× faster than a binary search per
+        ping. The walk goes one way: ``tq`` moves the same way for every ping.
+        """
+        if self._last is None or abs(delta_s - self._last[0]) > self._walk_s:
+            j = np.searchsorted(self.ts, tq, side="right")
+        else:
+            j, pad = self._last[1].copy(), self._padded           # pad[j] = ts[j − 1], pad[j + 1] = ts[j]
+            if delta_s > self._last[0]:                           # earlier query times: step back
+                while (m := pad[j] > tq).any():
+                    j -= m
+            else:
+                while (m := pad[j + 1] <= tq).any():
+                    j += m
+        self._last = (delta_s, j)
+        return j
+
+    def read(self, values, delta_s: float) -> np.ndarray:
+        """``values`` (N,) or (N, k) at ``t − delta_s``; NaN outside the pings' span and across gaps > 1 s."""
+        ts = self.ts
+        tq = (self.ns - int(round(delta_s * 1e9))) / 1e9
+        j = np.clip(self._after(tq, delta_s), 1, ts.size - 1)
+        t0 = ts[j - 1]
+        inside = (tq >= ts[0]) & (tq <= ts[-1]) & self.bridged[j]
+        f = np.where(inside, (tq - t0) / self.step[j], 0.0)
+        if values.ndim == 1:
+            out = values[j - 1] * (1 - f) + values[j] * f
+            out[~(inside & np.isfinite(out))] = np.nan
+        else:
+            out = values[j - 1] * (1 - f[:, None]) + values[j] * f[:, None]
+            out[~(inside & np.isfinite(out).all(axis=1))] = np.nan
+        return out
+
+    def highpass(self, x) -> np.ndarray:
+        """``x`` minus its running mean over the finite samples within ± window/2 (NaN where ``x`` is)."""
+        good = np.isfinite(x)
+        c = np.zeros(x.size + 1)
+        np.cumsum(np.where(good, x, 0.0), out=c[1:])
+        m = np.zeros(x.size + 1, np.int64)
+        np.cumsum(good, out=m[1:])
+        lo, hi = self.lo, self.hi
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(good, x - (c[hi] - c[lo]) / (m[hi] - m[lo]), np.nan)
 
 
 def _block_sums(values, block, n_blocks):
+    """Sums and counts of the finite ``values`` per block."""
     ok = np.isfinite(values)
-    return (np.bincount(block[ok], values[ok], minlength=n_blocks),
-            np.bincount(block[ok], minlength=n_blocks).astype(float))
+    return (np.bincount(block, np.where(ok, values, 0.0), minlength=n_blocks),
+            np.bincount(block, ok, minlength=n_blocks))
 
 
-def _heave_misfits(t, d, h, scan, window_s, block_s):
-    ts = seconds_since(t, t[0])
-    block = np.floor(ts / block_s).astype(np.int64)
+def _scan(misfit, shifts: _Shifts, k0: int, n: int) -> None:
+    """``misfit(reader, k)`` at every offset of the scan but ``k0`` (read last): those below walked downwards and
+    those above upwards from it, on two threads (numpy lets go of the GIL in its array loops), each half with its
+    own copy of the reader's walking state."""
+    def run(ks):
+        reader = copy.copy(shifts)
+        for k in ks:
+            misfit(reader, k)
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        for done in [pool.submit(run, ks) for ks in (range(k0 - 1, -1, -1), range(k0 + 1, n))]:
+            done.result()
+
+
+def _heave_misfits(shifts: _Shifts, d, h, scan, block_s):
+    block = np.floor(shifts.ts / block_s).astype(np.int64)   # sorted: each block is one run of pings
     nb = int(block.max()) + 1
+    starts = np.flatnonzero(np.r_[True, block[1:] != block[:-1]])
     sums, counts = np.zeros((nb, scan.size)), np.zeros((nb, scan.size))
-    clip = None
-    for k in np.r_[int(np.argmin(np.abs(scan))), np.arange(scan.size)]:  # the offset nearest 0 first: sets the clip
-        bed = _shifted(t, h, scan[k]) - d
-        hp = motion.heave_from_height(ts, bed, window_s=window_s)
-        if clip is None:  # squares clipped at 5 robust σ: a missed spike or a height jump cannot dominate
-            ref = hp[np.isfinite(hp)]
-            clip = 5.0 * 1.4826 * float(np.median(np.abs(ref - np.median(ref)))) + 1e-4 if ref.size else np.inf
-        sums[:, k], counts[:, k] = _block_sums(np.minimum(hp**2, clip**2), block, nb)
+    k0 = int(np.argmin(np.abs(scan)))
+    hp0 = shifts.highpass(shifts.read(h, scan[k0]) - d)
+    # squares clipped at 5 robust σ (at the offset nearest 0): a missed spike or a height jump cannot dominate
+    ref = hp0[np.isfinite(hp0)]
+    clip2 = (5.0 * 1.4826 * float(np.median(np.abs(ref - np.median(ref)))) + 1e-4 if ref.size else np.inf) ** 2
+
+    def misfit(reader, k, hp=None):
+        sq = np.minimum((reader.highpass(reader.read(h, scan[k]) - d) if hp is None else hp) ** 2, clip2)
+        ok = np.isfinite(sq)
+        sums[block[starts], k] = np.add.reduceat(np.where(ok, sq, 0.0), starts)
+        counts[block[starts], k] = np.add.reduceat(ok.astype(float), starts)
+
+    misfit(shifts, k0, hp0)
+    _scan(misfit, shifts, k0, scan.size)
     return sums, counts, nb
 
 
-def _pass_misfits(t, d, h, s, n, p, scan, max_pair_offset_m, block_m):
-    """Per-block sums of squared bed differences between passes (at the same chainage, tracks close)."""
+def _bed_diff(sh, d, sel, ib):
+    """Bed of pings ``sel`` minus the other pass's (pings ``ib``) bed at their chainage, from shifted series ``sh``
+    (chainage first, transducer height last)."""
+    ok_b = ib[np.isfinite(sh[ib, 0]) & np.isfinite(sh[ib, -1])]
+    if ok_b.size < 2:
+        return np.full(sel.size, np.nan)
+    o = np.argsort(sh[ok_b, 0], kind="stable")
+    zb = sh[ok_b, -1][o] - d[ok_b][o]
+    return sh[sel, -1] - d[sel] - np.interp(sh[sel, 0], sh[ok_b, 0][o], zb)
+
+
+def _pass_pairs(shifts: _Shifts, d, h, s, n, p, scan, max_pair_offset_m):
+    """Pings of pass a where pass b ran within ``max_pair_offset_m``, chosen at the offset nearest zero: a list of
+    (pings of a, pings of b, median and clip of their bed differences), and how many soundings pair up."""
     names = [q for q in np.unique(p) if q not in (0, "", None)]
     fin = np.isfinite(s) & np.isfinite(n)
-    block = np.floor(np.where(np.isfinite(s), s, 0.0) / block_m).astype(np.int64)
-    block -= block.min()
-    nb = int(block.max()) + 1
-    sums, counts = np.zeros((nb, scan.size)), np.zeros((nb, scan.size))
-    k0 = int(np.argmin(np.abs(scan)))
-    series = np.column_stack([s, n, h])
-
-    def bed_diff(sh, sel, ib):  # bed of pings `sel` minus the other pass's bed at their (shifted) chainage
-        ok_b = ib[np.isfinite(sh[ib, 0]) & np.isfinite(sh[ib, 2])]
-        if ok_b.size < 2:
-            return np.full(sel.size, np.nan)
-        o = np.argsort(sh[ok_b, 0], kind="stable")
-        zb = sh[ok_b, 2][o] - d[ok_b][o]
-        return sh[sel, 2] - d[sel] - np.interp(sh[sel, 0], sh[ok_b, 0][o], zb)
-
-    # pairs chosen once, at the offset nearest zero: pings of pass a where pass b ran within max_pair_offset_m
-    sh0 = _shifted(t, series, scan[k0])
-    pairs = []
+    sh0 = shifts.read(np.column_stack([s, n, h]), scan[int(np.argmin(np.abs(scan)))])
+    pairs, paired = [], 0
     for a in names:
         for b in names:
             ia, ib = np.flatnonzero((p == a) & fin), np.flatnonzero((p == b) & fin)
@@ -314,22 +396,36 @@ def _pass_misfits(t, d, h, s, n, p, scan, max_pair_offset_m, block_m):
             inside = np.isfinite(sa) & (sa >= s[ob[0]]) & (sa <= s[ob[-1]])
             close = inside & (np.abs(sh0[ia, 1] - np.interp(sa, s[ob], n[ob])) <= max_pair_offset_m)
             sel = ia[close]
-            ref = bed_diff(sh0, sel, ib)
+            ref = _bed_diff(sh0, d, sel, ib)
             ref = ref[np.isfinite(ref)]
             if ref.size < 10:
                 continue
             med = float(np.median(ref))
             clip = 5.0 * 1.4826 * float(np.median(np.abs(ref - med))) + 1e-3
             pairs.append((sel, ib, med, clip))
-    if not pairs:
-        return sums, counts, nb
-    for k, delta in enumerate(scan):
-        sh = sh0 if k == k0 else _shifted(t, series, delta)
+            paired += ref.size
+    return pairs, paired
+
+
+def _pass_misfits(shifts: _Shifts, d, h, s, pairs, scan, block_m):
+    """Per-block sums of squared bed differences between the paired passes at each trial offset."""
+    block = np.floor(np.where(np.isfinite(s), s, 0.0) / block_m).astype(np.int64)
+    block -= block.min()
+    nb = int(block.max()) + 1
+    sums, counts = np.zeros((nb, scan.size)), np.zeros((nb, scan.size))
+    series = np.column_stack([s, h])
+
+    def misfit(reader, k):
+        sh = reader.read(series, scan[k])
         for sel, ib, med, clip in pairs:
-            sq = np.minimum((bed_diff(sh, sel, ib) - med) ** 2, clip**2)
+            sq = np.minimum((_bed_diff(sh, d, sel, ib) - med) ** 2, clip**2)
             ss, cc = _block_sums(sq, block[sel], nb)
             sums[:, k] += ss
             counts[:, k] += cc
+
+    k0 = int(np.argmin(np.abs(scan)))
+    misfit(shifts, k0)
+    _scan(misfit, shifts, k0, scan.size)
     return sums, counts, nb
 
 
