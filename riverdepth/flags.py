@@ -10,6 +10,8 @@ import enum
 
 import numpy as np
 
+from .labels import labels
+
 __all__ = ["Flag", "REJECTING", "HEIGHT_REJECTING", "rejecting_flags", "flag_names"]
 
 
@@ -46,14 +48,10 @@ REJECTING = (Flag.NO_DEPTH | Flag.DEPTH_GATE | Flag.MULTIPLE_ECHO | Flag.NO_POSI
 HEIGHT_REJECTING = Flag.GNSS_FLOAT | Flag.GNSS_DGPS | Flag.GNSS_SINGLE | Flag.GNSS_STD | Flag.DEAD_RECKONED
 
 
-def flag_names(flags) -> np.ndarray:
-    """Readable ``"NO_DEPTH|STOPPED"`` strings for an integer flag array ('' when accepted)."""
-    flags = np.asarray(flags, dtype=np.int64)
-    out = np.full(flags.shape, "", dtype=object)
-    for value in np.unique(flags):
-        if value:
-            out[flags == value] = "|".join(f.name for f in Flag if f & value)
-    return out
+def flag_names(flags):
+    """Readable ``"NO_DEPTH|STOPPED"`` strings for an integer flag array ('' when accepted): a text column."""
+    values, codes = np.unique(np.asarray(flags, dtype=np.int64).ravel(), return_inverse=True)
+    return labels(codes, ["|".join(f.name for f in Flag if f & value) for value in values])
 
 
 def rejecting_flags(ppk: bool) -> int:

@@ -15,7 +15,7 @@ PKG = Path(riverdepth.__file__).parent
 README = PKG.parent / "README.md"
 #: stage subpackages and top-level modules, lowest first: a module may import from its own rank or below
 RANKS = [
-    {"errors", "utc", "config", "flags", "geodesy"},
+    {"errors", "utc", "config", "flags", "geodesy", "labels"},
     {"io"},
     {"position"},
     {"centreline"},

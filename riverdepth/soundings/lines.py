@@ -39,6 +39,7 @@ import shapely
 from ..errors import InputFileError, InputFormatError
 from ..geodesy import WGS84
 from ..io.vectors import LATLON_COLUMNS
+from ..labels import labels
 from ..utc import seconds_since
 
 __all__ = ["SurveyLines", "split_lines", "assign_lines", "read_plan", "along_lines", "LINE_COLUMNS", "KINDS",
@@ -207,7 +208,8 @@ def assign_lines(epochs: pd.DataFrame, lines: SurveyLines, sound: pd.DataFrame):
     k = np.clip(np.searchsorted(epochs.time.to_numpy(), sound.time.to_numpy(), "right") - 1, 0, len(epochs) - 1)
     positioned = sound.positioned.to_numpy(bool) if "positioned" in sound else np.ones(len(sound), bool)
     ping_line = np.where(positioned, lines.epoch_line[k], 0)
-    ping_kind = np.where(positioned, lines.epoch_kind[k], "").astype(object)
+    kinds, codes = np.unique(np.append(lines.epoch_kind.astype(str), ""), return_inverse=True)
+    ping_kind = labels(np.where(positioned, codes[:-1][k], codes[-1]), kinds)
     return ping_line, ping_kind
 
 

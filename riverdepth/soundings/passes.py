@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..labels import labels
 from ..utc import seconds_since
 from .qc import stops
 
@@ -25,7 +26,8 @@ def assign_passes(epochs: pd.DataFrame, sound: pd.DataFrame, stop_speed_ms: floa
                                           epochs.chainage_m.to_numpy(), moving)
     k = np.clip(np.searchsorted(epochs.time.to_numpy(), sound.time.to_numpy(), "right") - 1, 0, len(epochs) - 1)
     ping_pass = np.where(sound.positioned, epoch_pass[k], 0)
-    names = [f"{p} {directions.get(p, '')}".strip() if p else "" for p in ping_pass]
+    numbers, codes = np.unique(ping_pass, return_inverse=True)
+    names = labels(codes, [f"{p} {directions.get(p, '')}".strip() if p else "" for p in numbers])
     return epoch_pass, ping_pass, names, directions
 
 
@@ -36,7 +38,7 @@ def area_passes(epochs: pd.DataFrame, sound: pd.DataFrame, stop_speed_ms: float)
     epoch_pass = np.where(np.isfinite(epochs.x.to_numpy(float)), 1, 0).astype(np.int64)
     positioned = sound.positioned.to_numpy(bool)
     ping_pass = np.where(positioned, 1, 0).astype(np.int64)
-    names = np.where(positioned, f"1 {AREA_PASS}", "").tolist()
+    names = labels(ping_pass, ["", f"1 {AREA_PASS}"])
     return epoch_pass, ping_pass, names, {1: AREA_PASS}
 
 

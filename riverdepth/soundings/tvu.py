@@ -31,6 +31,7 @@ import pandas as pd
 
 from ..config import VesselSettings
 from ..flags import Flag
+from ..labels import labels
 from .qc import _time_order
 
 __all__ = ["IHO_ORDERS", "ORDER_NAMES", "K95", "allowed_tvu", "sounder_sigma", "estimate_tvu", "best_order",
@@ -93,14 +94,11 @@ def best_order(tvu_m, depth_m) -> np.ndarray:
     tvu = np.asarray(tvu_m, float)
     d = np.asarray(depth_m, float)
     tvu, d = np.broadcast_arrays(tvu, d)
-    out = np.full(tvu.shape, "none", dtype=object)
-    met = np.zeros(tvu.shape, bool)
-    for name in ORDER_NAMES:
-        ok = ~met & (tvu <= allowed_tvu(d, name))
-        out[ok] = name
-        met |= ok
-    out[~(np.isfinite(tvu) & np.isfinite(d))] = "none"
-    return out
+    code = np.full(tvu.shape, len(ORDER_NAMES))             # "none"
+    for k in range(len(ORDER_NAMES) - 1, -1, -1):           # the strictest order met last
+        code[tvu <= allowed_tvu(d, ORDER_NAMES[k])] = k
+    code[~(np.isfinite(tvu) & np.isfinite(d))] = len(ORDER_NAMES)
+    return labels(code, [*ORDER_NAMES, "none"])
 
 
 def order_shares(tvu_m, depth_m) -> dict:
