@@ -311,8 +311,56 @@ def _num(s: str) -> float:
     return v if v - v == 0.0 else np.inf
 
 
-class _Fields:
-    """The fields of one sentence type's lines, read by pandas' C parser.
+_P10 = 10.0 ** np.arange(23)  # exact in float64
+
+
+def _grab(arr: np.ndarray, fs: np.ndarray, ln: np.ndarray, width: int) -> np.ndarray:
+    """Bytes ``arr[fs:fs+ln]`` of each row as a (rows, ``width``) uint8 matrix, zero beyond ``ln`` (≤ width)."""
+    cols = np.arange(width)
+    m = arr[np.minimum(fs[:, None] + cols, arr.size - 1)] if arr.size else np.zeros((fs.size, width), np.uint8)
+    m[cols >= ln[:, None]] = 0
+    return m
+
+
+def _decimals(arr: np.ndarray, fs: np.ndarray, ln: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Fields ``arr[fs:fs+ln]`` → (float64, NaN when empty; mask of the plain decimals ``-?d+(.d+)?`` of at most 15
+    digits, other than '-0'). A plain decimal's value is its digits as an exact integer divided by an exact power
+    of ten: the correctly rounded value, as Python's ``float`` and pandas' C parser (``precise_xstrtod``, exact
+    below 17 digits) give. Values outside the mask are NaN here: the caller parses them as before."""
+    n = fs.size
+    val = np.full(n, np.nan)
+    plain = np.zeros(n, dtype=bool)
+    fit = (ln > 0) & (ln <= 17)
+    if not fit.any():
+        return val, plain
+    w = int(ln[fit].max())
+    m = _grab(arr, fs, np.where(fit, ln, 0), w)
+    neg = m[:, 0] == ord("-")
+    d = m - np.uint8(48)  # wraps: digits are 0..9, everything else ≥ 10
+    isd = d < 10
+    isdot = m == ord(".")
+    cols = np.arange(w)
+    body = (cols < ln[:, None]) & ~((cols == 0) & neg[:, None])
+    ndig = np.count_nonzero(isd, axis=1)
+    ndot = np.count_nonzero(isdot, axis=1)
+    dotpos = np.argmax(isdot, axis=1)
+    start = neg.astype(np.int64)
+    mant = np.zeros(n, dtype=np.int64)
+    for j in range(w):  # Horner over the digit columns (at most 17)
+        mant = np.where(isd[:, j], mant * 10 + d[:, j], mant)
+    plain = (fit & ~np.any(body & ~isd & ~isdot, axis=1) & (ndig >= 1) & (ndig <= 15)
+             & ((ndot == 0) | ((ndot == 1) & (dotpos > start) & (dotpos < ln - 1)))
+             & ~(neg & (mant == 0) & (ndot == 0)))  # '-0': pandas reads an integer column's -0 as 0
+    frac = np.where(ndot == 1, ln - 1 - dotpos, 0)
+    v = mant / _P10[np.clip(frac, 0, 22)]
+    v = np.where(neg, -v, v)
+    val[plain] = v[plain]
+    return val, plain
+
+
+class _PandasFields:
+    """The fields of one sentence type's lines, read by pandas' C parser: the reading of numeric fields that are
+    not plain decimals (:func:`_decimals`), kept so that such values come out as they always did.
 
     Field ``k`` counts from the address (field 0), as in the NMEA standard; ``n_cols`` is the largest
     number of fields in a line. Columns that should hold
@@ -358,6 +406,80 @@ class _Fields:
         return v, bad
 
 
+class _Fields:
+    """The fields of one sentence type's lines (0-based line indices ``li``), read from the file's bytes.
+
+    Field ``k`` counts from the address (field 0), as in the NMEA standard; a field beyond a line's last is
+    empty. Numbers are read by :func:`_decimals`; a numeric field with any value that is not a plain decimal
+    is read for all lines of the type by :class:`_PandasFields`, as before.
+    """
+
+    def __init__(self, sc: _Scan, li: np.ndarray, n_fields: np.ndarray, str_fields: Iterable[int]):
+        self.sc, self.li, self.nf, self.n = sc, li, n_fields, li.size
+        self.n_cols = int(n_fields.max())
+        self.str_fields = tuple(str_fields)
+        self._bounds: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._pandas: _PandasFields | None = None
+
+    def bounds(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Byte offsets (start, length) of field ``k`` in every line (length 0 when empty or absent)."""
+        if k not in self._bounds:
+            sc, li, nf = self.sc, self.li, self.nf
+            be = sc.body_end[li]
+            c0 = sc.comma_first[li]
+            top = max(sc.commas.size - 1, 0)
+            if k == 0:
+                fs = sc.sent[li] + 1
+                fe = np.where(nf > 1, sc.commas[np.clip(c0, 0, top)] if sc.commas.size else be, be)
+            else:
+                has = k < nf
+                j = np.clip(c0 + k - 1, 0, top)
+                fs = np.where(has, sc.commas[j] + 1, 0) if sc.commas.size else np.zeros(self.n, np.int64)
+                nxt = sc.commas[np.clip(c0 + k, 0, top)] if sc.commas.size else be
+                fe = np.where(has, np.where(k < nf - 1, nxt, be), 0)
+            self._bounds[k] = (fs, fe - fs)
+        return self._bounds[k]
+
+    def raw(self, k: int, i: int) -> str:
+        """Field ``k`` of row ``i`` as text."""
+        fs, ln = self.bounds(k)
+        return self.sc.data[fs[i]:fs[i] + ln[i]].decode("latin-1")
+
+    def text(self, k: int) -> np.ndarray:
+        """Field ``k`` as a str array ('' when empty or absent)."""
+        fs, ln = self.bounds(k)
+        w = int(ln.max()) if self.n else 0
+        if w > 32:  # a long field (garbage): the text of each value
+            return np.array([self.raw(k, i) for i in range(self.n)], dtype=object)
+        # latin-1: one byte is one code point, so widened bytes are the UCS-4 text
+        return _grab(self.sc.arr, fs, ln, max(w, 1)).astype(np.uint32).view(f"U{max(w, 1)}").reshape(self.n)
+
+    def num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Field ``k`` as float64 (NaN when empty) and a mask of values that are not finite numbers."""
+        fs, ln = self.bounds(k)
+        v, plain = _decimals(self.sc.arr, fs, ln)
+        if np.any(~plain & (ln > 0)):
+            return self.pandas().num(k)
+        return v, np.zeros(self.n, dtype=bool)
+
+    def plain_or_num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Field ``k`` through Python's float (:func:`_num`, inf: not a number) and its lengths."""
+        fs, ln = self.bounds(k)
+        v, plain = _decimals(self.sc.arr, fs, ln)
+        odd = np.flatnonzero(~plain & (ln > 0))
+        if odd.size:
+            v[odd] = [_num(self.raw(k, int(i))) for i in odd]
+        return v, ln
+
+    def pandas(self) -> _PandasFields:
+        if self._pandas is None:
+            sc, data = self.sc, self.sc.data
+            joined = "\n".join([data[a + 1:b].decode("latin-1")
+                                for a, b in zip(sc.sent[self.li].tolist(), sc.body_end[self.li].tolist())])
+            self._pandas = _PandasFields(joined, self.n, self.n_cols, self.str_fields)
+        return self._pandas
+
+
 class _Checks:
     """Field access for one sentence type, collecting bad-field masks; the first bad field of a row
     gives its reason."""
@@ -369,10 +491,8 @@ class _Checks:
 
     def add(self, name: str, mask: np.ndarray, k: int, accepted: str) -> None:
         new = np.flatnonzero(mask & ~self.bad)
-        if new.size:
-            col = self.fd.text(k)
-            for i in new:
-                self.reason[int(i)] = f"{self.key} field {k} ({name}) = {col[i][:20]!r} is not {accepted}"
+        for i in new.tolist():
+            self.reason[i] = f"{self.key} field {k} ({name}) = {self.fd.raw(k, i)[:20]!r} is not {accepted}"
         self.bad |= mask
 
     def text(self, k: int) -> np.ndarray:
@@ -391,9 +511,7 @@ class _Checks:
 
     def tod(self, k: int) -> np.ndarray:
         """'hhmmss[.sss]' → seconds of day (NaN when empty), rounded to the microsecond."""
-        col = self.fd.text(k)
-        v = np.fromiter(map(_num, col), dtype=np.float64, count=self.fd.n)
-        lens = np.fromiter(map(len, col), dtype=np.int64, count=self.fd.n)
+        v, lens = self.fd.plain_or_num(k)
         with np.errstate(invalid="ignore"):
             hh = np.floor(v / 1e4)
             mm = np.floor(v / 100.0) - hh * 100.0
@@ -423,9 +541,15 @@ class _Checks:
 
     def digits(self, name: str, k: int, widths: tuple[int, ...], accepted: str) -> np.ndarray:
         """All-digit field of an allowed width → int64; −1 when empty (bad values are marked)."""
-        col = self.fd.text(k)
-        v = np.fromiter((int(s) if s.isdigit() and s.isascii() and len(s) in widths else (-1 if not s else -2)
-                         for s in col), dtype=np.int64, count=self.fd.n)
+        fs, ln = self.fd.bounds(k)
+        w = max(widths)
+        d = _grab(self.fd.sc.arr, fs, np.minimum(ln, w), w).astype(np.int64) - 48
+        inside = np.arange(w) < ln[:, None]
+        alld = np.all(~inside | ((d >= 0) & (d <= 9)), axis=1)
+        val = np.zeros(self.fd.n, dtype=np.int64)
+        for j in range(w):
+            val = np.where(inside[:, j], val * 10 + d[:, j], val)
+        v = np.where(ln == 0, -1, np.where(np.isin(ln, widths) & alld, val, -2))
         self.add(name, v == -2, k, accepted)
         return np.where(v == -2, -1, v)
 
@@ -574,13 +698,16 @@ _DECODERS = {"GGA": (_dec_gga, (1,)), "GNS": (_dec_gns, (1, 6)), "GLL": (_dec_gl
 
 @dataclass
 class _Scan:
-    arr: np.ndarray  # the file's bytes
+    data: bytes  # the file's bytes
+    arr: np.ndarray  # the same as uint8
     starts: np.ndarray  # first byte of the stripped line
     ends: np.ndarray  # one past the last byte of the stripped line
     sent: np.ndarray  # position of the '$'/'!' starting the sentence (n_bytes when none)
     body_end: np.ndarray  # position of '*' (or the line end when there is no checksum)
     comma0: np.ndarray  # first ',' after the sentence start (body_end when none)
     n_fields: np.ndarray  # fields including the address
+    commas: np.ndarray  # positions of the ',' inside sentence bodies, in file order
+    comma_first: np.ndarray  # per line: index in ``commas`` of its first one
     blank: np.ndarray
     comment: np.ndarray
     no_start: np.ndarray
@@ -592,23 +719,54 @@ class _Scan:
     no_cs: np.ndarray
 
 
-def _first_at_or_after(pos: np.ndarray, at: np.ndarray, none: int) -> np.ndarray:
-    """For each value of ``at``, the first element of sorted ``pos`` ≥ it (``none`` when there is none)."""
-    k = np.searchsorted(pos, at)
-    return np.where(k < pos.size, pos[np.minimum(k, pos.size - 1)], none) if pos.size else np.full(at.size, none)
+_LOW_BYTES = np.array([(1 << (8 * r)) - 1 for r in range(8)], dtype=np.uint64)
+
+
+def _fold(x: np.ndarray) -> np.ndarray:
+    """XOR of the 8 bytes of each uint64."""
+    x = x ^ (x >> np.uint64(32))
+    x = x ^ (x >> np.uint64(16))
+    x = x ^ (x >> np.uint64(8))
+    return (x & np.uint64(0xFF)).astype(np.int16)
+
+
+def _xor_ranges(data: bytes, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """XOR of the bytes ``data[a:b]`` for each pair, from a prefix XOR over the file's 8-byte words: the bytes
+    [a, b) are the words from a's to b's, less the bytes of a's word before a, plus those of b's word before b."""
+    nw = len(data) // 8
+    words = np.frombuffer(data, dtype="<u8", count=nw)
+    tail = np.frombuffer(data[nw * 8:].ljust(8, b"\0"), dtype="<u8")
+    prefix = np.zeros(nw + 1, dtype=np.uint64)
+    np.bitwise_xor.accumulate(words, out=prefix[1:])
+
+    def word(q):
+        return np.where(q < nw, words[np.minimum(q, max(nw - 1, 0))] if nw else tail[0], tail[0])
+
+    qa, qb = a >> 3, b >> 3
+    return _fold(prefix[qb] ^ prefix[qa] ^ (word(qa) & _LOW_BYTES[a & 7]) ^ (word(qb) & _LOW_BYTES[b & 7]))
 
 
 def _scan(data: bytes) -> _Scan:
-    """Split into lines, strip whitespace, find sentence starts and verify checksums, vectorised."""
+    """Split into lines, strip whitespace, find sentence starts and verify checksums, vectorised.
+
+    Every byte that the line structure depends on (LF, control characters, '$', '!', '*', ',') is ≤ ',': one
+    pass over the file picks those (about a sixth of a log's bytes) with the line each is in, and the rest
+    works on them and on one value per line.
+    """
     arr = np.frombuffer(data, dtype=np.uint8)
     n = arr.size
     last = n - 1
-    nl = np.flatnonzero(arr == 10)
+    pick = np.flatnonzero(arr <= ord(","))
+    val = arr[pick]
+    is_nl = val == 10
+    nl = pick[is_nl]
+    line_of = np.cumsum(is_nl) - is_nl  # the line of each picked byte (a LF belongs to the line it ends)
     starts = np.concatenate(([0], nl + 1)).astype(np.int64)
     ends = np.concatenate((nl, [n])).astype(np.int64)
     terminated = bool(starts[-1] == n)
     if terminated:  # the text after the final newline is not a line
         starts, ends = starts[:-1], ends[:-1]
+    n_lines = starts.size
     if data[:3] == b"\xef\xbb\xbf" and ends[0] >= 3:
         starts[0] = 3
     idx = np.flatnonzero((ends > starts) & _WS[arr[np.clip(ends - 1, 0, last)]])
@@ -620,44 +778,73 @@ def _scan(data: bytes) -> _Scan:
         starts[idx] += 1
         idx = idx[(ends[idx] > starts[idx]) & _WS[arr[np.clip(starts[idx], 0, last)]]]
 
+    def of_kind(mask):  # positions and lines of the picked bytes in mask
+        return pick[mask], line_of[mask]
+
     nonempty = ends > starts
     comment = nonempty & (arr[np.clip(starts, 0, last)] == ord("#"))
     cand = nonempty & ~comment
-    sent = _first_at_or_after(np.flatnonzero((arr == ord("$")) | (arr == ord("!"))), starts, n)
+    # the first '$'/'!' of a line (stripping removed only whitespace, so it is the first after the stripped start)
+    pos, ln = of_kind((val == ord("$")) | (val == ord("!")))
+    sent = np.full(n_lines, n, dtype=np.int64)
+    head = np.ones(pos.size, dtype=bool)
+    head[1:] = ln[1:] != ln[:-1]
+    sent[ln[head]] = pos[head]
     has_start = cand & (sent < ends)
-    ctrl = np.flatnonzero((arr < 32) & (arr != 10))
-    control = has_start & (np.searchsorted(ctrl, ends) > np.searchsorted(ctrl, sent))
+    pos, ln = of_kind((val < 32) & ~is_nl)
+    control = np.zeros(n_lines, dtype=bool)
+    control[ln[(pos >= sent[ln]) & (pos < ends[ln])]] = True
+    control &= has_start
     has_start &= ~control
 
     star_end = has_start & (ends - sent >= 4) & (arr[np.clip(ends - 3, 0, last)] == ord("*"))
     h1 = _HEX[arr[np.clip(ends - 2, 0, last)]]
     h2 = _HEX[arr[np.clip(ends - 1, 0, last)]]
     hex_ok = star_end & (h1 >= 0) & (h2 >= 0)
-    stars = np.flatnonzero(arr == ord("*"))
-    n_star = np.searchsorted(stars, ends) - np.searchsorted(stars, sent)
-    bad_cs_field = has_start & ~hex_ok & (n_star > 0)
-    no_cs = has_start & ~hex_ok & (n_star == 0)
+    pos, ln = of_kind(val == ord("*"))
+    has_star = np.zeros(n_lines, dtype=bool)
+    has_star[ln[pos >= sent[ln]]] = True
+    bad_cs_field = has_start & ~hex_ok & has_star
+    no_cs = has_start & ~hex_ok & ~has_star
     truncated = np.zeros_like(no_cs)
     if not terminated and no_cs.size:
         truncated[-1] = no_cs[-1]  # a last line cut off mid-sentence looks like one without checksum
     no_cs &= ~truncated
     body_end = np.where(hex_ok, ends - 3, ends)
-    # XOR of each body [sent+1, body_end) in one reduceat over interleaved bounds (lines are disjoint
-    # and ordered, so the bounds increase); an empty body reduces to 0, not to reduceat's arr[a].
     cs_fail = np.zeros_like(hex_ok)
     hi = np.flatnonzero(hex_ok)
     if hi.size:
-        a, b = sent[hi] + 1, body_end[hi]
-        bounds = np.empty(2 * hi.size, dtype=np.int64)
-        bounds[0::2], bounds[1::2] = a, b
-        calc = np.bitwise_xor.reduceat(arr, bounds)[0::2].astype(np.int16)
-        calc[a == b] = 0
-        cs_fail[hi] = calc != h1[hi] * 16 + h2[hi]
-    commas = np.flatnonzero(arr == ord(","))
-    comma0 = np.minimum(_first_at_or_after(commas, sent, n), body_end)
-    n_fields = 1 + np.searchsorted(commas, body_end) - np.searchsorted(commas, sent)
-    return _Scan(arr, starts, ends, sent, body_end, comma0, n_fields, ~nonempty, comment, cand & (sent >= ends),
-                 control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs, no_cs)
+        cs_fail[hi] = _xor_ranges(data, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
+    pos, ln = of_kind(val == ord(","))
+    inside = (pos >= sent[ln]) & (pos < body_end[ln])
+    commas, ln = pos[inside], ln[inside]
+    n_fields = 1 + np.bincount(ln, minlength=n_lines)[:n_lines]
+    comma_first = np.cumsum(n_fields - 1) - (n_fields - 1)
+    comma0 = np.where(n_fields > 1, commas[np.minimum(comma_first, max(commas.size - 1, 0))] if commas.size else 0,
+                      body_end)
+    return _Scan(data, arr, starts, ends, sent, body_end, comma0, n_fields, commas, comma_first, ~nonempty, comment,
+                 cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs, no_cs)
+
+
+def _addresses(sc: _Scan, sent_idx: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """The address ('$GPGGA', '!AIVDM') of each sentence line ``sent_idx`` as (code per line, the distinct
+    addresses as text; code ``len(addresses)``: one longer than any address can be). The addresses' bytes are
+    packed into 8-byte words and the words factorized, so the text is made once per distinct address."""
+    a = sc.sent[sent_idx]
+    hl = sc.comma0[sent_idx] - a
+    too_long = hl > 17  # '$' and at most 16 letters or digits
+    if not sent_idx.size:
+        return np.zeros(0, dtype=np.int64), []
+    width = -(-int(np.minimum(hl, 17).max()) // 8) * 8
+    words = _grab(sc.arr, a, np.where(too_long, 0, hl), width).view("<u8")
+    code = np.zeros(sent_idx.size, dtype=np.int64)
+    for j in range(words.shape[1]):
+        c, u = pd.factorize(words[:, j])
+        code, _ = pd.factorize(code * len(u) + c)
+    # factorize numbers values in order of appearance: a code's first row is where the running maximum rises
+    first = np.flatnonzero(np.concatenate(([True], code[1:] > np.maximum.accumulate(code)[:-1])))
+    heads = [sc.data[i:i + k].decode("latin-1") for i, k in zip(a[first].tolist(), hl[first].tolist())]
+    return np.where(too_long, len(heads), code), heads
 
 
 def _address_key(head: str) -> tuple[str, str] | None:
@@ -677,91 +864,117 @@ def _logger_times(arr: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.n
     """Parse logger timestamps in ``arr[ps:pe]`` → (int64 ns UTC, bad mask, count without zone).
 
     ISO 8601 ``YYYY-MM-DD[T ]hh:mm[:ss[.f…]]`` followed by ``Z``, ``±hh:mm``, ``±hhmm`` or nothing (taken
-    as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. Parsed digit by digit over
-    all lines at once (byte gathers), since a logged survey has one timestamp per line.
+    as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. A timestamp is at most 35
+    characters (ISO with nanoseconds and an offset); the prefixes of each length are parsed together, digit
+    by digit over a matrix of their bytes (a logged survey has one timestamp per line, of one or two lengths).
     """
     n = ps.size
     length = pe - ps
-    top = arr.size - 1
+    out = np.full(n, _NAT_I8, dtype=np.int64)
+    bad = np.ones(n, dtype=bool)
+    naive = 0
+    short = length <= 35
+    for w in np.flatnonzero(np.bincount(length[short], minlength=1)).tolist():
+        rows = np.flatnonzero(length == w)
+        t, ok, nv = _stamps(_grab(arr, ps[rows], length[rows], w), w)
+        out[rows[ok]] = t[ok]
+        bad[rows[ok]] = False
+        naive += nv
+    return out, bad, naive
 
-    def at(off):  # byte at ps + off (off an int or an array), 0 outside the prefix
-        off = np.broadcast_to(off, ps.shape)
-        return np.where((off >= 0) & (off < length), arr[np.clip(ps + off, 0, top)], 0).astype(np.int64)
 
-    def digit(off):
-        d = at(off) - 48
-        return d, (d >= 0) & (d <= 9)
+def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """Logger timestamps of ``w`` characters, one per row of the byte matrix ``p`` (see :func:`_logger_times`)
+    → (int64 ns, valid mask, count without zone)."""
+    n = p.shape[0]
+    zero = np.zeros(n, dtype=np.int64)
+
+    def at(j):  # byte j of every row, 0 outside the timestamp
+        return p[:, j].astype(np.int64) if 0 <= j < w else zero
 
     def number(offs):  # fixed digit positions → (value, all digits)
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for off in offs:
-            d, isd = digit(off)
+            d = at(off) - 48
+            isd = (d >= 0) & (d <= 9)
             val, ok = val * 10 + np.where(isd, d, 0), ok & isd
         return val, ok
 
     def fraction(first, count):  # `count` (0–9) digits from `first`, padded to 9 → (nanoseconds, all digits)
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for k in range(9):
-            d, isd = digit(first + k)
-            inside = k < count
+            d = at(first + k) - 48
+            isd = (d >= 0) & (d <= 9)
+            inside = np.broadcast_to(k < count, (n,))  # count: one per row or one for all
             val = val * 10 + np.where(inside & isd, d, 0)
             ok &= ~inside | isd
         return val, ok & (count >= 0) & (count <= 9)
 
     out = np.full(n, _NAT_I8, dtype=np.int64)
-    bad = np.ones(n, dtype=bool)
-    iso = (length >= 16) & (at(4) == ord("-")) & (at(7) == ord("-")) & np.isin(at(10), (ord("T"), ord(" "))) & (
-        at(13) == ord(":"))
-    # zone suffix; its sign must come after hh:mm (offset 16) so the date's dashes never count
-    zulu = np.isin(at(length - 1), (ord("Z"), ord("z")))
-    s6, s5 = at(length - 6), at(length - 5)
-    zh6, ok6 = number([length - 5, length - 4])
-    zm6, okm6 = number([length - 2, length - 1])
-    off6 = ~zulu & (length - 6 >= 16) & np.isin(s6, (ord("+"), ord("-"))) & (at(length - 3) == ord(":")) & ok6 & okm6
-    zh5, ok5 = number([length - 4, length - 3])
-    zm5, okm5 = number([length - 2, length - 1])
-    off5 = ~zulu & ~off6 & (length - 5 >= 16) & np.isin(s5, (ord("+"), ord("-"))) & ok5 & okm5
-    zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
-    zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
-    core = length - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
-    year, oky = number([0, 1, 2, 3])
-    mon, okm = number([5, 6])
-    day, okd = number([8, 9])
-    hh, okh = number([11, 12])
-    mi, okmi = number([14, 15])
-    ss, oks = number([17, 18])
-    has_s = (core >= 19) & (at(16) == ord(":")) & oks
-    frac, okf = fraction(20, core - 20)
-    has_f = has_s & (core >= 21) & (at(19) == ord(".")) & okf
-    shape_ok = (core == 16) | (has_s & (core == 19)) | has_f
-    days, bad_day = _days(np.where(oky & okm & okd, year, -1), mon, day)
-    iso_ok = (iso & shape_ok & oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23) & (mi <= 59)
-              & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60))
-    frac = np.where(has_f, frac, 0)
-    secs = hh * 3600 + mi * 60 + np.where(has_s, ss, 0) - zone_min * 60
-    ns = days.astype(np.int64) * _NS_PER_DAY + secs * 10**9 + frac
-    out[iso_ok] = ns[iso_ok]
-    bad[iso_ok] = False
-    naive = int((iso_ok & (core == length)).sum())
+    good = np.zeros(n, dtype=bool)
+    naive = 0
+    iso = np.zeros(n, dtype=bool)
+    if w >= 16:
+        iso = ((at(4) == ord("-")) & (at(7) == ord("-")) & ((at(10) == ord("T")) | (at(10) == ord(" ")))
+               & (at(13) == ord(":")))
+    if iso.any():
+        # zone suffix; its sign must come after hh:mm (offset 16) so the date's dashes never count
+        last = at(w - 1)
+        zulu = (last == ord("Z")) | (last == ord("z"))
+        s6, s5 = at(w - 6), at(w - 5)
+        zh6, ok6 = number([w - 5, w - 4])
+        zm6, okm6 = number([w - 2, w - 1])
+        off6 = ~zulu & (w - 6 >= 16) & ((s6 == ord("+")) | (s6 == ord("-"))) & (at(w - 3) == ord(":")) & ok6 & okm6
+        zh5, ok5 = number([w - 4, w - 3])
+        zm5, okm5 = number([w - 2, w - 1])
+        off5 = ~zulu & ~off6 & (w - 5 >= 16) & ((s5 == ord("+")) | (s5 == ord("-"))) & ok5 & okm5
+        zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
+        zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
+        core = w - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
+        year, oky = number([0, 1, 2, 3])
+        mon, okm = number([5, 6])
+        day, okd = number([8, 9])
+        hh, okh = number([11, 12])
+        mi, okmi = number([14, 15])
+        ss, oks = number([17, 18])
+        has_s = (core >= 19) & (at(16) == ord(":")) & oks
+        frac, okf = fraction(20, core - 20)
+        has_f = has_s & (core >= 21) & (at(19) == ord(".")) & okf
+        shape_ok = (core == 16) | (has_s & (core == 19)) | has_f
+        # the dates of a log are few: each distinct one is checked once
+        ymd = np.where(oky & okm & okd, year * 10000 + mon * 100 + day, -1)
+        codes, uniq = pd.factorize(ymd)
+        u_days, u_bad = _days(np.where(uniq >= 0, uniq // 10000, -1), uniq // 100 % 100, uniq % 100)
+        days, bad_day = u_days[codes], u_bad[codes]
+        iso_ok = (iso & shape_ok & oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23)
+                  & (mi <= 59) & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60))
+        frac = np.where(has_f, frac, 0)
+        secs = hh * 3600 + mi * 60 + np.where(has_s, ss, 0) - zone_min * 60
+        ns = days.astype(np.int64) * _NS_PER_DAY + secs * 10**9 + frac
+        out[iso_ok] = ns[iso_ok]
+        good |= iso_ok
+        naive = int((iso_ok & (core == w)).sum())
 
     ep = ~iso
-    if ep.any():
+    if ep.any() and w <= 20:
         nd = np.zeros(n, dtype=np.int64)  # leading digits (stop counting at the first non-digit)
         run = np.ones(n, dtype=bool)
         for k in range(11):
-            run &= digit(k)[1]
+            d = at(k) - 48
+            run &= (d >= 0) & (d <= 9)
             nd += run
-        sec = np.zeros(n, dtype=np.int64)
-        for k in range(10):
-            d, _ = digit(k)
-            sec = np.where(k < nd, sec * 10 + d, sec)
-        has_dot = (length > nd) & (at(nd) == ord("."))
-        efrac, okef = fraction(nd + 1, length - nd - 1)
-        ep_ok = ep & (nd >= 9) & (nd <= 10) & ((length == nd) | (has_dot & (length - nd - 1 >= 1) & okef))
-        val = sec * 10**9 + np.where(has_dot, efrac, 0)
-        out[ep_ok] = val[ep_ok]
-        bad[ep_ok] = False
-    return out, bad, naive
+        for digits in (9, 10):  # epoch seconds have 9 or 10 integer digits
+            sel = ep & (nd == digits)
+            if not sel.any():
+                continue
+            sec, _ = number(range(digits))
+            has_dot = (w > digits) & (at(digits) == ord("."))
+            efrac, okef = fraction(digits + 1, w - digits - 1)
+            ep_ok = sel & ((w == digits) | (has_dot & (w - digits - 1 >= 1) & okef))
+            val = sec * 10**9 + np.where(has_dot, efrac, 0)
+            out[ep_ok] = val[ep_ok]
+            good |= ep_ok
+    return out, good, naive
 
 
 # --------------------------------------------------------------------------------------------- time
@@ -873,7 +1086,7 @@ class _Unparseable:
             self.idx.append(idx)
             self.reasons.append(reason)
 
-    def report(self, text: str, sc: _Scan) -> tuple[list[tuple[int, str, str]], int]:
+    def report(self, sc: _Scan) -> tuple[list[tuple[int, str, str]], int]:
         if not self.idx:
             return [], 0
         all_i = np.concatenate(self.idx)
@@ -881,11 +1094,12 @@ class _Unparseable:
         for idx, r in zip(self.idx, self.reasons):
             reasons.extend([r] * idx.size if isinstance(r, str) else r)
         first = np.argsort(all_i, kind="stable")[:MAX_UNPARSEABLE]
-        return ([(int(all_i[i]) + 1, reasons[i], text[sc.starts[all_i[i]]:sc.ends[all_i[i]]][:60]) for i in first],
+        return ([(int(all_i[i]) + 1, reasons[i], sc.data[sc.starts[all_i[i]]:sc.ends[all_i[i]]].decode("latin-1")[:60])
+                 for i in first],
                 int(all_i.size))
 
 
-def _decode(key: str, li: np.ndarray, text: str, sc: _Scan, unp: _Unparseable) -> tuple[np.ndarray, dict]:
+def _decode(key: str, li: np.ndarray, sc: _Scan, unp: _Unparseable) -> tuple[np.ndarray, dict]:
     """Decode the sentences of one type at line indices ``li`` → (line indices kept, columns)."""
     nf = sc.n_fields[li]
     short = nf < _MIN_FIELDS[key]
@@ -896,9 +1110,7 @@ def _decode(key: str, li: np.ndarray, text: str, sc: _Scan, unp: _Unparseable) -
     decoder, str_fields = _DECODERS[key]
     if li.size == 0:
         return li, {}
-    # whole bodies, address included: no row is ever blank and field k is column k
-    joined = "\n".join([text[a + 1:b] for a, b in zip(sc.sent[li].tolist(), sc.body_end[li].tolist())])
-    chk = _Checks(key, _Fields(joined, li.size, int(nf.max()), str_fields), nf)
+    chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
     cols = decoder(chk)
     if chk.bad.any():
         bi = np.flatnonzero(chk.bad)
@@ -925,7 +1137,6 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     if not data:
         raise InputFormatError(f"{path}: file is empty (expected NMEA 0183 sentences such as '$GPGGA,...*hh')")
     sc = _scan(data)
-    text = data.decode("latin-1")  # one char per byte, so byte offsets index the text
     total = int(sc.starts.size)
     anomalies = _Anomalies()
     unp = _Unparseable()
@@ -934,19 +1145,20 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     unp.add(np.flatnonzero(sc.bad_cs_field), "'*' not followed by two hex digits at the end of the line")
     unp.add(np.flatnonzero(sc.truncated), "truncated last line (no newline and no checksum)")
 
-    # ---- address of every sentence line → type key (cached per distinct address)
+    # ---- address of every sentence line → type key (read once per distinct address)
     sent_idx = np.flatnonzero(sc.ok | sc.cs_fail)
-    heads = [text[a:b] for a, b in zip(sc.sent[sent_idx].tolist(), sc.comma0[sent_idx].tolist())]
-    cache = {h: _address_key(h) for h in set(heads)}
-    keys = [cache[h] for h in heads]
-    bad_addr = np.fromiter((k is None for k in keys), dtype=bool, count=len(keys))
+    addr, heads = _addresses(sc, sent_idx)
+    keys = [_address_key(h) for h in heads]
+    type_names = list(dict.fromkeys(k[0] for k in keys if k is not None))
+    type_of = np.array([type_names.index(k[0]) if k is not None else -1 for k in keys] + [-1], dtype=np.int16)
+    talker_of = np.array([k[1] if k is not None else "" for k in keys] + [""], dtype="U2")
+    tcode = type_of[addr]
+    bad_addr = tcode < 0
     unp.add(sent_idx[bad_addr], "bad sentence address (expected letters/digits such as GPGGA)")
 
     is_fail = sc.cs_fail[sent_idx] & ~bad_addr
-    checksum_failures: dict[str, int] = {}
-    for j in np.flatnonzero(is_fail).tolist():
-        k = keys[j][0]  # type: ignore[index]
-        checksum_failures[k] = checksum_failures.get(k, 0) + 1
+    n_fail = np.bincount(tcode[is_fail], minlength=len(type_names))
+    checksum_failures = {type_names[t]: int(n_fail[t]) for t in pd.unique(tcode[is_fail]).tolist()}
     fail_lines = sent_idx[is_fail] + 1
 
     # ---- logger timestamps before the accepted sentences
@@ -971,25 +1183,24 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
             anomalies.add("logger time without zone", int(pre[~lbad][0]) + 1,
                           f"{naive} logger timestamps have no Z or offset: taken as UTC")
 
-    # ---- group by type, decode the types we read
-    groups: dict[str, list[int]] = {}
-    for j in np.flatnonzero(good).tolist():
-        groups.setdefault(keys[j][0], []).append(j)  # type: ignore[index]
+    # ---- group by type (in the order of their first line), decode the types we read
     counts: dict[str, int] = {}
     accepted = np.zeros(total, dtype=bool)
     talkers: dict[str, list[str]] = {}
     dec: dict[str, tuple[np.ndarray, dict]] = {}  # type → (0-based line indices, columns)
-    for key, js in groups.items():
-        li = sent_idx[np.asarray(js, dtype=np.int64)]
+    good_code = np.where(good, tcode, -1)
+    for t in pd.unique(tcode[good]).tolist():
+        key = type_names[t]
+        li = sent_idx[good_code == t]
         if key in _DECODERS:
-            li, cols = _decode(key, li, text, sc, unp)
+            li, cols = _decode(key, li, sc, unp)
             if li.size:
                 dec[key] = (li, cols)
         if li.size:
             accepted[li] = True
             counts[key] = int(li.size)
-            pos = np.searchsorted(sent_idx, li)
-            talkers[key] = sorted({keys[j][1] for j in pos.tolist()})  # type: ignore[index]
+            seen = np.flatnonzero(np.bincount(addr[np.searchsorted(sent_idx, li)], minlength=len(heads)))
+            talkers[key] = sorted({str(talker_of[a]) for a in seen.tolist()})
 
     # ---- times of the timed sentences (line order across types)
     parts = [(k, *dec[k]) for k in TIMED_TYPES if k in dec]
@@ -1067,8 +1278,7 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     depths: dict[str, Depths] = {}
     for k in (k for k in DEPTH_TYPES if k in dec):
         li, c = dec[k]
-        pos = np.searchsorted(sent_idx, li).tolist()
-        talker = np.array([keys[j][1] for j in pos], dtype="U2")  # type: ignore[index]
+        talker = talker_of[addr[np.searchsorted(sent_idx, li)]]
         depths[k] = Depths(*untimed(li), c["depth_m"], c["offset_m"], np.full(li.size, k, dtype="U3"), talker, li + 1)
     li = dec["HDT"][0] if "HDT" in dec else e_i
     headings = Headings(*untimed(li), dec["HDT"][1]["heading_deg"] if "HDT" in dec else e_f, li + 1)
@@ -1076,14 +1286,17 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     vtg = Vtg(*untimed(li), dec["VTG"][1]["sog_ms"] if "VTG" in dec else e_f,
               dec["VTG"][1]["cog_deg"] if "VTG" in dec else e_f, li + 1)
 
-    unparseable, n_unp = unp.report(text, sc)
+    unparseable, n_unp = unp.report(sc)
     # Evidence of NMEA: a sentence with a checksum, or without one but with a talker+type or proprietary
     # address and fields. Stray '$' bytes in binary data make neither, so such a file is refused.
     plausible = np.zeros(total, dtype=bool)
-    plausible[sent_idx] = [len(h) == 6 or (len(h) > 2 and h[1] == "P") for h in heads]
+    head_len = sc.comma0[sent_idx] - sc.sent[sent_idx]
+    plausible[sent_idx] = (head_len == 6) | ((head_len > 2) & (sc.arr[np.minimum(sc.sent[sent_idx] + 1, len(data) - 1)]
+                                                               == ord("P")))
     plausible &= sc.n_fields >= 2
     if not ((accepted & (~sc.no_cs | plausible)) | (sc.cs_fail & plausible)).any():
-        sample = next((text[a:b][:60] for a, b in zip(sc.starts.tolist(), sc.ends.tolist()) if b > a), "")
+        sample = next((data[a:b].decode("latin-1")[:60] for a, b in zip(sc.starts.tolist(), sc.ends.tolist())
+                       if b > a), "")
         controls = int(np.count_nonzero((sc.arr < 32) & ~_WS[sc.arr] & (sc.arr != 10)))
         binary = " (it looks binary)" if controls > len(data) // 100 else ""
         raise InputFormatError(
