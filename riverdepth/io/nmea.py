@@ -314,27 +314,58 @@ def _num(s: str) -> float:
 _P10 = 10.0 ** np.arange(23)  # exact in float64
 
 
-def _grab(arr: np.ndarray, fs: np.ndarray, ln: np.ndarray, width: int) -> np.ndarray:
-    """Bytes ``arr[fs:fs+ln]`` of each row as a (rows, ``width``) uint8 matrix, zero beyond ``ln`` (≤ width)."""
-    cols = np.arange(width)
-    m = arr[np.minimum(fs[:, None] + cols, arr.size - 1)] if arr.size else np.zeros((fs.size, width), np.uint8)
-    m[cols >= ln[:, None]] = 0
-    return m
+_LOW = np.array([(1 << (8 * r)) - 1 for r in range(8)] + [2**64 - 1], dtype=np.uint64)  # the low r bytes
+_LONG = np.uint64(0x0100)  # the words of a field too long to hold: a NUL then a 1, which no field starts with
+_MAX_WORDS = 4  # fields up to 32 bytes are read as words
 
 
-def _decimals(arr: np.ndarray, fs: np.ndarray, ln: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Fields ``arr[fs:fs+ln]`` → (float64, NaN when empty; mask of the plain decimals ``-?d+(.d+)?`` of at most 15
-    digits, other than '-0'). A plain decimal's value is its digits as an exact integer divided by an exact power
-    of ten: the correctly rounded value, as Python's ``float`` and pandas' C parser (``precise_xstrtod``, exact
-    below 17 digits) give. Values outside the mask are NaN here: the caller parses them as before."""
-    n = fs.size
+def _unaligned_words(data: bytes) -> np.ndarray:
+    """Word i of the result is the bytes ``data[i:i+8]`` as a little-endian uint64 (a view, no copy)."""
+    buf = data if len(data) >= 16 else data + bytes(16)
+    return np.ndarray((len(buf) - 7,), dtype="<u8", buffer=buf, strides=(1,))
+
+
+def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
+    """Bytes ``fs:fs+ln`` of each row as ``k`` little-endian words (rows, k), zero beyond ``ln`` (≤ 8k); ``u``
+    from :func:`_unaligned_words`. Near the end of the file a word is read from the last one and shifted."""
+    last = u.size - 1
+    out = np.empty((fs.size, k), dtype=np.uint64)
+    for j in range(k):
+        p = fs + 8 * j
+        q = np.minimum(p, last)
+        out[:, j] = (u[q] >> (np.minimum(p - q, 7) * 8).astype(np.uint64)) & _LOW[np.clip(ln - 8 * j, 0, 8)]
+    return out
+
+
+def _distinct(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of a (rows, k) word matrix → (code per row, first row of each code), codes in order of appearance."""
+    code, _ = pd.factorize(words[:, 0])
+    for j in range(1, words.shape[1]):
+        c, u = pd.factorize(words[:, j])
+        code, _ = pd.factorize(code * len(u) + c)
+    return code, _first_rows(code)
+
+
+def _first_rows(code: np.ndarray) -> np.ndarray:
+    """The first row of each code of a factorization (codes numbered in order of appearance: where the running
+    maximum rises)."""
+    return np.flatnonzero(np.concatenate(([True], code[1:] > np.maximum.accumulate(code)[:-1])))
+
+
+def _decimals(m: np.ndarray, ln: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Fields (rows of the byte matrix ``m``, zero beyond their lengths ``ln``) → (float64, NaN when empty; mask
+    of the plain decimals ``-?d+(.d+)?`` of at most 16 characters and 15 digits, other than '-0'). A plain
+    decimal's value is its digits as an exact integer divided by an exact power of ten: the correctly rounded
+    value, as Python's ``float`` and pandas' C parser (``precise_xstrtod``, exact below 17 digits) give. Values
+    outside the mask are NaN here: the caller parses them as before."""
+    n = ln.size
     val = np.full(n, np.nan)
     plain = np.zeros(n, dtype=bool)
-    fit = (ln > 0) & (ln <= 17)
+    fit = (ln > 0) & (ln <= 16)
     if not fit.any():
         return val, plain
     w = int(ln[fit].max())
-    m = _grab(arr, fs, np.where(fit, ln, 0), w)
+    m = np.where(fit[:, None], m[:, :w], 0)
     neg = m[:, 0] == ord("-")
     d = m - np.uint8(48)  # wraps: digits are 0..9, everything else ≥ 10
     isd = d < 10
@@ -346,7 +377,7 @@ def _decimals(arr: np.ndarray, fs: np.ndarray, ln: np.ndarray) -> tuple[np.ndarr
     dotpos = np.argmax(isdot, axis=1)
     start = neg.astype(np.int64)
     mant = np.zeros(n, dtype=np.int64)
-    for j in range(w):  # Horner over the digit columns (at most 17)
+    for j in range(w):  # Horner over the digit columns (at most 16)
         mant = np.where(isd[:, j], mant * 10 + d[:, j], mant)
     plain = (fit & ~np.any(body & ~isd & ~isdot, axis=1) & (ndig >= 1) & (ndig <= 15)
              & ((ndot == 0) | ((ndot == 1) & (dotpos > start) & (dotpos < ln - 1)))
@@ -419,6 +450,7 @@ class _Fields:
         self.n_cols = int(n_fields.max())
         self.str_fields = tuple(str_fields)
         self._bounds: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._distinct: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._pandas: _PandasFields | None = None
 
     def bounds(self, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -440,6 +472,19 @@ class _Fields:
             self._bounds[k] = (fs, fe - fs)
         return self._bounds[k]
 
+    def distinct(self, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Field ``k``'s distinct values: (code per row, their bytes as a (values, 8·words) matrix, their lengths).
+        A log repeats most field values (depths to the centimetre, one offset, one talker): each distinct value
+        is parsed once. Fields over 32 bytes share one code (their matrix row is not their text)."""
+        if k not in self._distinct:
+            fs, ln = self.bounds(k)
+            nw = min(max(-(-int(ln.max()) // 8), 1), _MAX_WORDS) if self.n else 1
+            words = _words(self.sc.u64, fs, ln, nw)
+            words[ln > 8 * nw] = _LONG
+            code, first = _distinct(words)
+            self._distinct[k] = (code, words[first].view(np.uint8).reshape(first.size, 8 * nw), ln[first])
+        return self._distinct[k]
+
     def raw(self, k: int, i: int) -> str:
         """Field ``k`` of row ``i`` as text."""
         fs, ln = self.bounds(k)
@@ -447,29 +492,31 @@ class _Fields:
 
     def text(self, k: int) -> np.ndarray:
         """Field ``k`` as a str array ('' when empty or absent)."""
-        fs, ln = self.bounds(k)
-        w = int(ln.max()) if self.n else 0
-        if w > 32:  # a long field (garbage): the text of each value
+        code, m, ln = self.distinct(k)
+        w = int(ln.max()) if ln.size else 0
+        if w > 8 * _MAX_WORDS:  # a long field (garbage): the text of each value
             return np.array([self.raw(k, i) for i in range(self.n)], dtype=object)
         # latin-1: one byte is one code point, so widened bytes are the UCS-4 text
-        return _grab(self.sc.arr, fs, ln, max(w, 1)).astype(np.uint32).view(f"U{max(w, 1)}").reshape(self.n)
+        w = max(w, 1)
+        return np.ascontiguousarray(m[:, :w]).astype(np.uint32).view(f"U{w}").reshape(ln.size)[code]
 
     def num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
         """Field ``k`` as float64 (NaN when empty) and a mask of values that are not finite numbers."""
-        fs, ln = self.bounds(k)
-        v, plain = _decimals(self.sc.arr, fs, ln)
+        code, m, ln = self.distinct(k)
+        v, plain = _decimals(m, ln)
         if np.any(~plain & (ln > 0)):
             return self.pandas().num(k)
-        return v, np.zeros(self.n, dtype=bool)
+        return v[code], np.zeros(self.n, dtype=bool)
 
     def plain_or_num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
         """Field ``k`` through Python's float (:func:`_num`, inf: not a number) and its lengths."""
-        fs, ln = self.bounds(k)
-        v, plain = _decimals(self.sc.arr, fs, ln)
+        code, m, ln = self.distinct(k)
+        v, plain = _decimals(m, ln)
         odd = np.flatnonzero(~plain & (ln > 0))
         if odd.size:
-            v[odd] = [_num(self.raw(k, int(i))) for i in odd]
-        return v, ln
+            first = _first_rows(code)
+            v[odd] = [_num(self.raw(k, int(i))) for i in first[odd]]
+        return v[code], ln[code]
 
     def pandas(self) -> _PandasFields:
         if self._pandas is None:
@@ -541,15 +588,15 @@ class _Checks:
 
     def digits(self, name: str, k: int, widths: tuple[int, ...], accepted: str) -> np.ndarray:
         """All-digit field of an allowed width → int64; −1 when empty (bad values are marked)."""
-        fs, ln = self.fd.bounds(k)
-        w = max(widths)
-        d = _grab(self.fd.sc.arr, fs, np.minimum(ln, w), w).astype(np.int64) - 48
+        code, m, ln = self.fd.distinct(k)
+        w = min(max(widths), m.shape[1])
+        d = m[:, :w].astype(np.int64) - 48
         inside = np.arange(w) < ln[:, None]
         alld = np.all(~inside | ((d >= 0) & (d <= 9)), axis=1)
-        val = np.zeros(self.fd.n, dtype=np.int64)
+        val = np.zeros(ln.size, dtype=np.int64)
         for j in range(w):
             val = np.where(inside[:, j], val * 10 + d[:, j], val)
-        v = np.where(ln == 0, -1, np.where(np.isin(ln, widths) & alld, val, -2))
+        v = np.where(ln == 0, -1, np.where(np.isin(ln, widths) & alld, val, -2))[code]
         self.add(name, v == -2, k, accepted)
         return np.where(v == -2, -1, v)
 
@@ -700,6 +747,7 @@ _DECODERS = {"GGA": (_dec_gga, (1,)), "GNS": (_dec_gns, (1, 6)), "GLL": (_dec_gl
 class _Scan:
     data: bytes  # the file's bytes
     arr: np.ndarray  # the same as uint8
+    u64: np.ndarray  # the same as overlapping words (:func:`_unaligned_words`)
     starts: np.ndarray  # first byte of the stripped line
     ends: np.ndarray  # one past the last byte of the stripped line
     sent: np.ndarray  # position of the '$'/'!' starting the sentence (n_bytes when none)
@@ -822,8 +870,9 @@ def _scan(data: bytes) -> _Scan:
     comma_first = np.cumsum(n_fields - 1) - (n_fields - 1)
     comma0 = np.where(n_fields > 1, commas[np.minimum(comma_first, max(commas.size - 1, 0))] if commas.size else 0,
                       body_end)
-    return _Scan(data, arr, starts, ends, sent, body_end, comma0, n_fields, commas, comma_first, ~nonempty, comment,
-                 cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs, no_cs)
+    return _Scan(data, arr, _unaligned_words(data), starts, ends, sent, body_end, comma0, n_fields, commas,
+                 comma_first, ~nonempty, comment, cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail,
+                 (hex_ok & ~cs_fail) | no_cs, no_cs)
 
 
 def _addresses(sc: _Scan, sent_idx: np.ndarray) -> tuple[np.ndarray, list[str]]:
@@ -836,13 +885,7 @@ def _addresses(sc: _Scan, sent_idx: np.ndarray) -> tuple[np.ndarray, list[str]]:
     if not sent_idx.size:
         return np.zeros(0, dtype=np.int64), []
     width = -(-int(np.minimum(hl, 17).max()) // 8) * 8
-    words = _grab(sc.arr, a, np.where(too_long, 0, hl), width).view("<u8")
-    code = np.zeros(sent_idx.size, dtype=np.int64)
-    for j in range(words.shape[1]):
-        c, u = pd.factorize(words[:, j])
-        code, _ = pd.factorize(code * len(u) + c)
-    # factorize numbers values in order of appearance: a code's first row is where the running maximum rises
-    first = np.flatnonzero(np.concatenate(([True], code[1:] > np.maximum.accumulate(code)[:-1])))
+    code, first = _distinct(_words(sc.u64, a, np.where(too_long, 0, hl), width // 8))
     heads = [sc.data[i:i + k].decode("latin-1") for i, k in zip(a[first].tolist(), hl[first].tolist())]
     return np.where(too_long, len(heads), code), heads
 
@@ -860,8 +903,9 @@ def _address_key(head: str) -> tuple[str, str] | None:
 # --------------------------------------------------------------------------------------------- logger time
 
 
-def _logger_times(arr: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-    """Parse logger timestamps in ``arr[ps:pe]`` → (int64 ns UTC, bad mask, count without zone).
+def _logger_times(u: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+    """Parse logger timestamps in bytes ``ps:pe`` (``u`` from :func:`_unaligned_words`) → (int64 ns UTC, bad mask,
+    count without zone).
 
     ISO 8601 ``YYYY-MM-DD[T ]hh:mm[:ss[.f…]]`` followed by ``Z``, ``±hh:mm``, ``±hhmm`` or nothing (taken
     as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. A timestamp is at most 35
@@ -876,16 +920,20 @@ def _logger_times(arr: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.n
     short = length <= 35
     for w in np.flatnonzero(np.bincount(length[short], minlength=1)).tolist():
         rows = np.flatnonzero(length == w)
-        t, ok, nv = _stamps(_grab(arr, ps[rows], length[rows], w), w)
-        out[rows[ok]] = t[ok]
-        bad[rows[ok]] = False
-        naive += nv
+        words = _words(u, ps[rows], length[rows], max(-(-w // 8), 1))
+        new = np.ones(rows.size, dtype=bool)  # a stamp that repeats the line before (a DPT and DBT of one ping)
+        new[1:] = np.any(words[1:] != words[:-1], axis=1)  # is parsed once
+        t, ok, nv = _stamps(words[new].view(np.uint8)[:, :w], w)
+        run = np.cumsum(new) - 1
+        out[rows] = np.where(ok[run], t[run], _NAT_I8)
+        bad[rows] = ~ok[run]
+        naive += int(np.count_nonzero(nv[run]))
     return out, bad, naive
 
 
-def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, int]:
+def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Logger timestamps of ``w`` characters, one per row of the byte matrix ``p`` (see :func:`_logger_times`)
-    → (int64 ns, valid mask, count without zone)."""
+    → (int64 ns, valid mask, mask of those without zone)."""
     n = p.shape[0]
     zero = np.zeros(n, dtype=np.int64)
 
@@ -912,7 +960,7 @@ def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, int]:
 
     out = np.full(n, _NAT_I8, dtype=np.int64)
     good = np.zeros(n, dtype=bool)
-    naive = 0
+    naive = np.zeros(n, dtype=bool)
     iso = np.zeros(n, dtype=bool)
     if w >= 16:
         iso = ((at(4) == ord("-")) & (at(7) == ord("-")) & ((at(10) == ord("T")) | (at(10) == ord(" ")))
@@ -953,7 +1001,7 @@ def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, int]:
         ns = days.astype(np.int64) * _NS_PER_DAY + secs * 10**9 + frac
         out[iso_ok] = ns[iso_ok]
         good |= iso_ok
-        naive = int((iso_ok & (core == w)).sum())
+        naive = iso_ok & (core == w)
 
     ep = ~iso
     if ep.any() and w <= 20:
@@ -1173,7 +1221,7 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
         while j.size:  # strip the separators before the '$'
             j = j[(pe[j] > sc.starts[pre[j]]) & sep[sc.arr[pe[j] - 1]]]
             pe[j] -= 1
-        lt, lbad, naive = _logger_times(sc.arr, sc.starts[pre], pe)
+        lt, lbad, naive = _logger_times(sc.u64, sc.starts[pre], pe)
         logger[pre] = lt
         unp.add(pre[lbad], "text before the sentence is not a logger timestamp (ISO 8601 or epoch seconds)")
         drop = np.zeros(total, dtype=bool)

@@ -123,7 +123,8 @@ CASES = {
     ],
     "comments, blanks, junk and controls": [
         "# a comment", "", "   ", "\t", "junk without a start", _rmc("100000", "130326"),
-        "x\x01 " + S("SDDPT", ["5.0", "0.4"]), S("SDDPT", ["5.0\x07", "0.4"]), "  " + S("SDDPT", ["5.1", "0.4"]) + "  \r",
+        "x\x01 " + S("SDDPT", ["5.0", "0.4"]), S("SDDPT", ["5.0\x07", "0.4"]),
+        "  " + S("SDDPT", ["5.1", "0.4"]) + "  \r",
         S("SDDPT", ["5.2", "0.4"]) + "\r", "\xe9t\xe9 " + S("SDDPT", ["5.3", "0.4"]), S("SDDPT", ["5\xb2", "0.4"]),
     ],
     "logger stamps": [
