@@ -325,15 +325,24 @@ def _unaligned_words(data: bytes) -> np.ndarray:
     return np.ndarray((len(buf) - 7,), dtype="<u8", buffer=buf, strides=(1,))
 
 
-def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
-    """Bytes ``fs:fs+ln`` of each row as ``k`` little-endian words (rows, k), zero beyond ``ln`` (≤ 8k); ``u``
+def _word(u: np.ndarray, p: np.ndarray, ln: np.ndarray) -> np.ndarray:
+    """The bytes ``p:p+ln`` (``ln`` clipped to 0–8) of each row as a little-endian word, zero beyond ``ln``; ``u``
     from :func:`_unaligned_words`. Near the end of the file a word is read from the last one and shifted."""
     last = u.size - 1
+    w = u[np.minimum(p, last)]
+    late = np.flatnonzero(p > last)
+    if late.size:
+        w[late] >>= (np.minimum(p[late] - last, 7) * 8).astype(np.uint64)
+    return w & _LOW.take(ln, mode="clip")
+
+
+def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
+    """Bytes ``fs:fs+ln`` of each row as ``k`` words (rows, k), zero beyond ``ln`` (≤ 8k); see :func:`_word`."""
+    if k == 1:
+        return _word(u, fs, ln)[:, None]
     out = np.empty((fs.size, k), dtype=np.uint64)
     for j in range(k):
-        p = fs + 8 * j
-        q = np.minimum(p, last)
-        out[:, j] = (u[q] >> (np.minimum(p - q, 7) * 8).astype(np.uint64)) & _LOW[np.clip(ln - 8 * j, 0, 8)]
+        out[:, j] = _word(u, fs + 8 * j, ln - 8 * j)
     return out
 
 
@@ -500,12 +509,19 @@ class _Fields:
         w = max(w, 1)
         return np.ascontiguousarray(m[:, :w]).astype(np.uint32).view(f"U{w}").reshape(ln.size)[code]
 
-    def num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """Field ``k`` as float64 (NaN when empty) and a mask of values that are not finite numbers."""
+    def num(self, k: int, rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Field ``k`` as float64 (NaN when empty) and a mask of values that are not finite numbers; only the
+        values of ``rows`` (default: all) are used. Other values (NaN, not marked) may be left unread."""
         code, m, ln = self.distinct(k)
         v, plain = _decimals(m, ln)
-        if np.any(~plain & (ln > 0)):
-            return self.pandas().num(k)
+        odd = ~plain & (ln > 0)
+        if odd.any():
+            used = np.ones(self.n, dtype=bool) if rows is None else rows
+            # pandas reads every value of the column, and how (its type for the column) may depend on all of
+            # them; the values of `rows` come out the same if all are plain and none is zero (a zero read as
+            # a number in a column of mixed type would become NaN through _num)
+            if np.any(odd[code] & used) or np.any((v[code] == 0) & used):
+                return self.pandas().num(k)
         return v[code], np.zeros(self.n, dtype=bool)
 
     def plain_or_num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -546,7 +562,7 @@ class _Checks:
         return self.fd.text(k)
 
     def floats(self, name: str, k: int, accepted: str = "a number", rows: np.ndarray | None = None) -> np.ndarray:
-        v, bad = self.fd.num(k)
+        v, bad = self.fd.num(k, rows)
         self.add(name, bad if rows is None else bad & rows, k, accepted)
         return v
 
@@ -754,8 +770,8 @@ class _Scan:
     body_end: np.ndarray  # position of '*' (or the line end when there is no checksum)
     comma0: np.ndarray  # first ',' after the sentence start (body_end when none)
     n_fields: np.ndarray  # fields including the address
-    commas: np.ndarray  # positions of the ',' inside sentence bodies, in file order
-    comma_first: np.ndarray  # per line: index in ``commas`` of its first one
+    commas: np.ndarray  # positions of every ','
+    comma_first: np.ndarray  # per line: index in ``commas`` of the first at or after the sentence start
     blank: np.ndarray
     comment: np.ndarray
     no_start: np.ndarray
@@ -767,9 +783,6 @@ class _Scan:
     no_cs: np.ndarray
 
 
-_LOW_BYTES = np.array([(1 << (8 * r)) - 1 for r in range(8)], dtype=np.uint64)
-
-
 def _fold(x: np.ndarray) -> np.ndarray:
     """XOR of the 8 bytes of each uint64."""
     x = x ^ (x >> np.uint64(32))
@@ -778,43 +791,50 @@ def _fold(x: np.ndarray) -> np.ndarray:
     return (x & np.uint64(0xFF)).astype(np.int16)
 
 
-def _xor_ranges(data: bytes, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """XOR of the bytes ``data[a:b]`` for each pair, from a prefix XOR over the file's 8-byte words: the bytes
-    [a, b) are the words from a's to b's, less the bytes of a's word before a, plus those of b's word before b."""
-    nw = len(data) // 8
-    words = np.frombuffer(data, dtype="<u8", count=nw)
-    tail = np.frombuffer(data[nw * 8:].ljust(8, b"\0"), dtype="<u8")
-    prefix = np.zeros(nw + 1, dtype=np.uint64)
-    np.bitwise_xor.accumulate(words, out=prefix[1:])
+def _xor_ranges(u: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """XOR of the bytes ``a:b`` for each pair, 8 bytes at a time (``u`` from :func:`_unaligned_words`); a pass
+    takes the next word of every range that is not done, so it costs the bytes of the ranges, not of the file."""
+    left = b - a
+    acc = np.zeros(a.size, dtype=np.uint64)
+    j, act = 0, None  # all rows while most are not done, then only those that are not
+    while True:
+        if act is None:
+            acc ^= _word(u, a + j, left - j)
+        else:
+            acc[act] ^= _word(u, a[act] + j, left[act] - j)
+        j += 8
+        act = np.flatnonzero(left > j) if act is None else act[left[act] > j]
+        if not act.size:
+            return _fold(acc)
+        if act.size > a.size // 2:
+            act = None
 
-    def word(q):
-        return np.where(q < nw, words[np.minimum(q, max(nw - 1, 0))] if nw else tail[0], tail[0])
 
-    qa, qb = a >> 3, b >> 3
-    return _fold(prefix[qb] ^ prefix[qa] ^ (word(qa) & _LOW_BYTES[a & 7]) ^ (word(qb) & _LOW_BYTES[b & 7]))
+def _first_at_or_after(pos: np.ndarray, at: np.ndarray, none: int) -> np.ndarray:
+    """For each value of ``at``, the first element of sorted ``pos`` ≥ it (``none`` when there is none)."""
+    k = np.searchsorted(pos, at)
+    return np.where(k < pos.size, pos[np.minimum(k, pos.size - 1)], none) if pos.size else np.full(at.size, none)
 
 
 def _scan(data: bytes) -> _Scan:
     """Split into lines, strip whitespace, find sentence starts and verify checksums, vectorised.
 
     Every byte that the line structure depends on (LF, control characters, '$', '!', '*', ',') is ≤ ',': one
-    pass over the file picks those (about a sixth of a log's bytes) with the line each is in, and the rest
-    works on them and on one value per line.
+    pass over the file picks those (about a sixth of a log's bytes), and each line finds its own among them by
+    binary search.
     """
     arr = np.frombuffer(data, dtype=np.uint8)
+    u64 = _unaligned_words(data)
     n = arr.size
     last = n - 1
     pick = np.flatnonzero(arr <= ord(","))
     val = arr[pick]
-    is_nl = val == 10
-    nl = pick[is_nl]
-    line_of = np.cumsum(is_nl) - is_nl  # the line of each picked byte (a LF belongs to the line it ends)
+    nl = pick[val == 10]
     starts = np.concatenate(([0], nl + 1)).astype(np.int64)
     ends = np.concatenate((nl, [n])).astype(np.int64)
     terminated = bool(starts[-1] == n)
     if terminated:  # the text after the final newline is not a line
         starts, ends = starts[:-1], ends[:-1]
-    n_lines = starts.size
     if data[:3] == b"\xef\xbb\xbf" and ends[0] >= 3:
         starts[0] = 3
     idx = np.flatnonzero((ends > starts) & _WS[arr[np.clip(ends - 1, 0, last)]])
@@ -826,34 +846,23 @@ def _scan(data: bytes) -> _Scan:
         starts[idx] += 1
         idx = idx[(ends[idx] > starts[idx]) & _WS[arr[np.clip(starts[idx], 0, last)]]]
 
-    def of_kind(mask):  # positions and lines of the picked bytes in mask
-        return pick[mask], line_of[mask]
-
     nonempty = ends > starts
     comment = nonempty & (arr[np.clip(starts, 0, last)] == ord("#"))
     cand = nonempty & ~comment
-    # the first '$'/'!' of a line (stripping removed only whitespace, so it is the first after the stripped start)
-    pos, ln = of_kind((val == ord("$")) | (val == ord("!")))
-    sent = np.full(n_lines, n, dtype=np.int64)
-    head = np.ones(pos.size, dtype=bool)
-    head[1:] = ln[1:] != ln[:-1]
-    sent[ln[head]] = pos[head]
+    sent = _first_at_or_after(pick[(val == ord("$")) | (val == ord("!"))], starts, n)
     has_start = cand & (sent < ends)
-    pos, ln = of_kind((val < 32) & ~is_nl)
-    control = np.zeros(n_lines, dtype=bool)
-    control[ln[(pos >= sent[ln]) & (pos < ends[ln])]] = True
-    control &= has_start
+    ctrl = pick[(val < 32) & (val != 10)]
+    control = has_start & (np.searchsorted(ctrl, ends) > np.searchsorted(ctrl, sent))
     has_start &= ~control
 
     star_end = has_start & (ends - sent >= 4) & (arr[np.clip(ends - 3, 0, last)] == ord("*"))
     h1 = _HEX[arr[np.clip(ends - 2, 0, last)]]
     h2 = _HEX[arr[np.clip(ends - 1, 0, last)]]
     hex_ok = star_end & (h1 >= 0) & (h2 >= 0)
-    pos, ln = of_kind(val == ord("*"))
-    has_star = np.zeros(n_lines, dtype=bool)
-    has_star[ln[pos >= sent[ln]]] = True
-    bad_cs_field = has_start & ~hex_ok & has_star
-    no_cs = has_start & ~hex_ok & ~has_star
+    stars = pick[val == ord("*")]
+    n_star = np.searchsorted(stars, ends) - np.searchsorted(stars, sent)
+    bad_cs_field = has_start & ~hex_ok & (n_star > 0)
+    no_cs = has_start & ~hex_ok & (n_star == 0)
     truncated = np.zeros_like(no_cs)
     if not terminated and no_cs.size:
         truncated[-1] = no_cs[-1]  # a last line cut off mid-sentence looks like one without checksum
@@ -862,17 +871,15 @@ def _scan(data: bytes) -> _Scan:
     cs_fail = np.zeros_like(hex_ok)
     hi = np.flatnonzero(hex_ok)
     if hi.size:
-        cs_fail[hi] = _xor_ranges(data, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
-    pos, ln = of_kind(val == ord(","))
-    inside = (pos >= sent[ln]) & (pos < body_end[ln])
-    commas, ln = pos[inside], ln[inside]
-    n_fields = 1 + np.bincount(ln, minlength=n_lines)[:n_lines]
-    comma_first = np.cumsum(n_fields - 1) - (n_fields - 1)
+        cs_fail[hi] = _xor_ranges(u64, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
+    commas = pick[val == ord(",")]
+    comma_first = np.searchsorted(commas, sent)  # a sentence's field k ends at commas[comma_first + k]
+    n_fields = 1 + np.searchsorted(commas, body_end) - comma_first
     comma0 = np.where(n_fields > 1, commas[np.minimum(comma_first, max(commas.size - 1, 0))] if commas.size else 0,
                       body_end)
-    return _Scan(data, arr, _unaligned_words(data), starts, ends, sent, body_end, comma0, n_fields, commas,
-                 comma_first, ~nonempty, comment, cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail,
-                 (hex_ok & ~cs_fail) | no_cs, no_cs)
+    return _Scan(data, arr, u64, starts, ends, sent, body_end, comma0, n_fields, commas, comma_first, ~nonempty,
+                 comment, cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs,
+                 no_cs)
 
 
 def _addresses(sc: _Scan, sent_idx: np.ndarray) -> tuple[np.ndarray, list[str]]:
@@ -909,38 +916,54 @@ def _logger_times(u: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.nda
 
     ISO 8601 ``YYYY-MM-DD[T ]hh:mm[:ss[.f…]]`` followed by ``Z``, ``±hh:mm``, ``±hhmm`` or nothing (taken
     as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. A timestamp is at most 35
-    characters (ISO with nanoseconds and an offset); the prefixes of each length are parsed together, digit
-    by digit over a matrix of their bytes (a logged survey has one timestamp per line, of one or two lengths).
+    characters (ISO with nanoseconds and an offset). The stamps of each length are parsed together, digit by
+    digit over a matrix of their bytes; an ISO stamp in two parts, its first 16 bytes (date, hour, minute) and
+    the rest (seconds, fraction, zone), each distinct part once: a day's log has a few hundred minutes.
     """
     n = ps.size
     length = pe - ps
     out = np.full(n, _NAT_I8, dtype=np.int64)
     bad = np.ones(n, dtype=bool)
     naive = 0
-    short = length <= 35
-    for w in np.flatnonzero(np.bincount(length[short], minlength=1)).tolist():
+    for w in np.flatnonzero(np.bincount(length[length <= 35], minlength=1)).tolist():
         rows = np.flatnonzero(length == w)
         words = _words(u, ps[rows], length[rows], max(-(-w // 8), 1))
-        new = np.ones(rows.size, dtype=bool)  # a stamp that repeats the line before (a DPT and DBT of one ping)
-        new[1:] = np.any(words[1:] != words[:-1], axis=1)  # is parsed once
-        t, ok, nv = _stamps(words[new].view(np.uint8)[:, :w], w)
-        run = np.cumsum(new) - 1
-        out[rows] = np.where(ok[run], t[run], _NAT_I8)
-        bad[rows] = ~ok[run]
-        naive += int(np.count_nonzero(nv[run]))
+        t = np.full(rows.size, _NAT_I8, dtype=np.int64)
+        ok = np.zeros(rows.size, dtype=bool)
+        hcode, hfirst = _distinct(words[:, :2])
+        head = words[hfirst].view(np.uint8)[:, :min(w, 16)]
+        iso_h, ok_h, base_h, zulu15 = _iso_head(head, w)
+        iso = iso_h[hcode]
+        if iso.any():
+            if w > 16:
+                tcode, tfirst = _distinct(words[:, 2:])
+                ok_t, delta_t, naive_t = _iso_tail(words[tfirst].view(np.uint8)[:, 16:w], w, None)
+            else:  # 16 bytes: no tail; a 'Z' in the last byte leaves no minutes
+                tcode = hcode
+                ok_t, delta_t, naive_t = _iso_tail(np.zeros((hfirst.size, 0), np.uint8), w, zulu15)
+            ok = iso & ok_h[hcode] & ok_t[tcode]
+            t[ok] = base_h[hcode[ok]] + delta_t[tcode[ok]]
+            naive += int(np.count_nonzero(ok & naive_t[tcode]))
+        ep = np.flatnonzero(~iso)
+        if ep.size and w <= 20:
+            t_ep, ok_ep = _epoch(words[ep].view(np.uint8)[:, :w], w)
+            t[ep], ok[ep] = t_ep, ok_ep
+        out[rows] = np.where(ok, t, _NAT_I8)
+        bad[rows] = ~ok
     return out, bad, naive
 
 
-def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Logger timestamps of ``w`` characters, one per row of the byte matrix ``p`` (see :func:`_logger_times`)
-    → (int64 ns, valid mask, mask of those without zone)."""
+def _byte_reader(p: np.ndarray, first: int, w: int):
+    """Helpers over the byte matrix ``p`` holding bytes ``first``… of stamps ``w`` long: ``at(j)`` the byte at
+    position j (0 outside), ``number(offsets)`` → (value, all digits), ``fraction(first, count)`` → (`count`
+    (0–9) digits from `first` padded to 9: nanoseconds, all digits)."""
     n = p.shape[0]
     zero = np.zeros(n, dtype=np.int64)
 
-    def at(j):  # byte j of every row, 0 outside the timestamp
-        return p[:, j].astype(np.int64) if 0 <= j < w else zero
+    def at(j):
+        return p[:, j - first].astype(np.int64) if first <= j < w else zero
 
-    def number(offs):  # fixed digit positions → (value, all digits)
+    def number(offs):
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for off in offs:
             d = at(off) - 48
@@ -948,81 +971,90 @@ def _stamps(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             val, ok = val * 10 + np.where(isd, d, 0), ok & isd
         return val, ok
 
-    def fraction(first, count):  # `count` (0–9) digits from `first`, padded to 9 → (nanoseconds, all digits)
+    def fraction(start, count):
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for k in range(9):
-            d = at(first + k) - 48
+            d = at(start + k) - 48
             isd = (d >= 0) & (d <= 9)
             inside = np.broadcast_to(k < count, (n,))  # count: one per row or one for all
             val = val * 10 + np.where(inside & isd, d, 0)
             ok &= ~inside | isd
         return val, ok & (count >= 0) & (count <= 9)
 
+    return at, number, fraction
+
+
+def _iso_head(p: np.ndarray, w: int):
+    """The first 16 bytes of ISO stamps ``w`` long → (ISO shape, date/hour/minute valid, their ns, 'Z' at byte
+    15 — the zone of a 16-byte stamp)."""
+    at, number, _ = _byte_reader(p, 0, w)
+    n = p.shape[0]
+    if w < 16:
+        no = np.zeros(n, dtype=bool)
+        return no, no, np.zeros(n, dtype=np.int64), no
+    iso = ((at(4) == ord("-")) & (at(7) == ord("-")) & ((at(10) == ord("T")) | (at(10) == ord(" ")))
+           & (at(13) == ord(":")))
+    year, oky = number([0, 1, 2, 3])
+    mon, okm = number([5, 6])
+    day, okd = number([8, 9])
+    hh, okh = number([11, 12])
+    mi, okmi = number([14, 15])
+    days, bad_day = _days(np.where(oky & okm & okd, year, -1), mon, day)
+    ok = oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23) & (mi <= 59)
+    base = days.astype(np.int64) * _NS_PER_DAY + (hh * 3600 + mi * 60) * 10**9
+    return iso, ok, base, (at(15) == ord("Z")) | (at(15) == ord("z"))
+
+
+def _iso_tail(p: np.ndarray, w: int, zulu15):
+    """Bytes 16… of ISO stamps ``w`` long (seconds, fraction, zone) → (valid, ns to add to the head's, no zone).
+    The zone's sign must come after hh:mm (offset 16) so the date's dashes never count."""
+    at, number, fraction = _byte_reader(p, 16, w)
+    last = at(w - 1)
+    zulu = (last == ord("Z")) | (last == ord("z")) if zulu15 is None else zulu15
+    s6, s5 = at(w - 6), at(w - 5)
+    zh6, ok6 = number([w - 5, w - 4])
+    zm6, okm6 = number([w - 2, w - 1])
+    off6 = ~zulu & (w - 6 >= 16) & ((s6 == ord("+")) | (s6 == ord("-"))) & (at(w - 3) == ord(":")) & ok6 & okm6
+    zh5, ok5 = number([w - 4, w - 3])
+    zm5, okm5 = number([w - 2, w - 1])
+    off5 = ~zulu & ~off6 & (w - 5 >= 16) & ((s5 == ord("+")) | (s5 == ord("-"))) & ok5 & okm5
+    zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
+    zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
+    core = w - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
+    ss, oks = number([17, 18])
+    has_s = (core >= 19) & (at(16) == ord(":")) & oks
+    frac, okf = fraction(20, core - 20)
+    has_f = has_s & (core >= 21) & (at(19) == ord(".")) & okf
+    shape_ok = (core == 16) | (has_s & (core == 19)) | has_f
+    ok = shape_ok & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60)
+    delta = (np.where(has_s, ss, 0) - zone_min * 60) * 10**9 + np.where(has_f, frac, 0)
+    return ok, delta, core == w
+
+
+def _epoch(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """Epoch-second stamps ``w`` long (9–10 integer digits, up to 9 decimals) → (int64 ns, valid)."""
+    at, number, fraction = _byte_reader(p, 0, w)
+    n = p.shape[0]
     out = np.full(n, _NAT_I8, dtype=np.int64)
     good = np.zeros(n, dtype=bool)
-    naive = np.zeros(n, dtype=bool)
-    iso = np.zeros(n, dtype=bool)
-    if w >= 16:
-        iso = ((at(4) == ord("-")) & (at(7) == ord("-")) & ((at(10) == ord("T")) | (at(10) == ord(" ")))
-               & (at(13) == ord(":")))
-    if iso.any():
-        # zone suffix; its sign must come after hh:mm (offset 16) so the date's dashes never count
-        last = at(w - 1)
-        zulu = (last == ord("Z")) | (last == ord("z"))
-        s6, s5 = at(w - 6), at(w - 5)
-        zh6, ok6 = number([w - 5, w - 4])
-        zm6, okm6 = number([w - 2, w - 1])
-        off6 = ~zulu & (w - 6 >= 16) & ((s6 == ord("+")) | (s6 == ord("-"))) & (at(w - 3) == ord(":")) & ok6 & okm6
-        zh5, ok5 = number([w - 4, w - 3])
-        zm5, okm5 = number([w - 2, w - 1])
-        off5 = ~zulu & ~off6 & (w - 5 >= 16) & ((s5 == ord("+")) | (s5 == ord("-"))) & ok5 & okm5
-        zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
-        zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
-        core = w - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
-        year, oky = number([0, 1, 2, 3])
-        mon, okm = number([5, 6])
-        day, okd = number([8, 9])
-        hh, okh = number([11, 12])
-        mi, okmi = number([14, 15])
-        ss, oks = number([17, 18])
-        has_s = (core >= 19) & (at(16) == ord(":")) & oks
-        frac, okf = fraction(20, core - 20)
-        has_f = has_s & (core >= 21) & (at(19) == ord(".")) & okf
-        shape_ok = (core == 16) | (has_s & (core == 19)) | has_f
-        # the dates of a log are few: each distinct one is checked once
-        ymd = np.where(oky & okm & okd, year * 10000 + mon * 100 + day, -1)
-        codes, uniq = pd.factorize(ymd)
-        u_days, u_bad = _days(np.where(uniq >= 0, uniq // 10000, -1), uniq // 100 % 100, uniq % 100)
-        days, bad_day = u_days[codes], u_bad[codes]
-        iso_ok = (iso & shape_ok & oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23)
-                  & (mi <= 59) & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60))
-        frac = np.where(has_f, frac, 0)
-        secs = hh * 3600 + mi * 60 + np.where(has_s, ss, 0) - zone_min * 60
-        ns = days.astype(np.int64) * _NS_PER_DAY + secs * 10**9 + frac
-        out[iso_ok] = ns[iso_ok]
-        good |= iso_ok
-        naive = iso_ok & (core == w)
-
-    ep = ~iso
-    if ep.any() and w <= 20:
-        nd = np.zeros(n, dtype=np.int64)  # leading digits (stop counting at the first non-digit)
-        run = np.ones(n, dtype=bool)
-        for k in range(11):
-            d = at(k) - 48
-            run &= (d >= 0) & (d <= 9)
-            nd += run
-        for digits in (9, 10):  # epoch seconds have 9 or 10 integer digits
-            sel = ep & (nd == digits)
-            if not sel.any():
-                continue
-            sec, _ = number(range(digits))
-            has_dot = (w > digits) & (at(digits) == ord("."))
-            efrac, okef = fraction(digits + 1, w - digits - 1)
-            ep_ok = sel & ((w == digits) | (has_dot & (w - digits - 1 >= 1) & okef))
-            val = sec * 10**9 + np.where(has_dot, efrac, 0)
-            out[ep_ok] = val[ep_ok]
-            good |= ep_ok
-    return out, good, naive
+    nd = np.zeros(n, dtype=np.int64)  # leading digits (stop counting at the first non-digit)
+    run = np.ones(n, dtype=bool)
+    for k in range(11):
+        d = at(k) - 48
+        run &= (d >= 0) & (d <= 9)
+        nd += run
+    for digits in (9, 10):
+        sel = nd == digits
+        if not sel.any():
+            continue
+        sec, _ = number(range(digits))
+        has_dot = (w > digits) & (at(digits) == ord("."))
+        efrac, okef = fraction(digits + 1, w - digits - 1)
+        ok = sel & ((w == digits) | (has_dot & (w - digits - 1 >= 1) & okef))
+        val = sec * 10**9 + np.where(has_dot, efrac, 0)
+        out[ok] = val[ok]
+        good |= ok
+    return out, good
 
 
 # --------------------------------------------------------------------------------------------- time

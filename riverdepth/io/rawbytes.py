@@ -78,6 +78,8 @@ def _lone_cr_to_lf(data: bytes) -> bytes:
     """In a file whose line ends are CR only (more lone CRs than LFs: old Mac style, or such a log appended),
     each CR not followed by LF becomes LF. A few stray CRs in an LF file (binary noise) stay as they are;
     CRLF stays, the readers strip the CR. Byte offsets do not change."""
+    if b"\r" not in data:  # most logs: one memchr instead of counting every byte
+        return data
     lone = data.count(b"\r") - data.count(b"\r\n")
     if lone == 0 or lone <= data.count(b"\n"):
         return data
