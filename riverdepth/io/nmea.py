@@ -347,12 +347,19 @@ def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
 
 
 def _distinct(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rows of a (rows, k) word matrix → (code per row, first row of each code), codes in order of appearance."""
-    code, _ = pd.factorize(words[:, 0])
-    for j in range(1, words.shape[1]):
-        c, u = pd.factorize(words[:, j])
+    """Rows of a (rows, k) word matrix → (code per row, first row of each code), codes in order of appearance.
+    Runs of equal rows (a log's offsets, minutes, the stamp a DPT and DBT share) are taken once."""
+    n = words.shape[0]
+    start = np.ones(n, dtype=bool)
+    if n:
+        start[1:] = np.any(words[1:] != words[:-1], axis=1) if words.shape[1] > 1 else words[1:, 0] != words[:-1, 0]
+    heads = np.flatnonzero(start)
+    w = words[heads]
+    code, _ = pd.factorize(w[:, 0])
+    for j in range(1, w.shape[1]):
+        c, u = pd.factorize(w[:, j])
         code, _ = pd.factorize(code * len(u) + c)
-    return code, _first_rows(code)
+    return code[np.cumsum(start) - 1], heads[_first_rows(code)]
 
 
 def _first_rows(code: np.ndarray) -> np.ndarray:
@@ -456,7 +463,7 @@ class _Fields:
 
     def __init__(self, sc: _Scan, li: np.ndarray, n_fields: np.ndarray, str_fields: Iterable[int]):
         self.sc, self.li, self.nf, self.n = sc, li, n_fields, li.size
-        self.n_cols = int(n_fields.max())
+        self.n_cols, self.nf_min = int(n_fields.max()), int(n_fields.min())
         self.str_fields = tuple(str_fields)
         self._bounds: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._distinct: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
@@ -472,6 +479,12 @@ class _Fields:
             if k == 0:
                 fs = sc.sent[li] + 1
                 fe = np.where(nf > 1, sc.commas[np.clip(c0, 0, top)] if sc.commas.size else be, be)
+            elif self.nf_min > k + 1:  # the field and a comma after it in every line
+                fs = sc.commas[c0 + (k - 1)] + 1
+                fe = sc.commas[c0 + k]
+            elif self.nf_min > k:  # the field in every line, the last one in some
+                fs = sc.commas[c0 + (k - 1)] + 1
+                fe = np.where(k < nf - 1, sc.commas[np.minimum(c0 + k, top)], be)
             else:
                 has = k < nf
                 j = np.clip(c0 + k - 1, 0, top)
@@ -859,10 +872,12 @@ def _scan(data: bytes) -> _Scan:
     h1 = _HEX[arr[np.clip(ends - 2, 0, last)]]
     h2 = _HEX[arr[np.clip(ends - 1, 0, last)]]
     hex_ok = star_end & (h1 >= 0) & (h2 >= 0)
-    stars = pick[val == ord("*")]
-    n_star = np.searchsorted(stars, ends) - np.searchsorted(stars, sent)
-    bad_cs_field = has_start & ~hex_ok & (n_star > 0)
-    no_cs = has_start & ~hex_ok & (n_star == 0)
+    bad_cs_field = has_start & ~hex_ok
+    if bad_cs_field.any():  # a '*' without its two hex digits at the end, or no checksum at all
+        stars = pick[val == ord("*")]
+        li = np.flatnonzero(bad_cs_field)
+        bad_cs_field[li] = np.searchsorted(stars, ends[li]) > np.searchsorted(stars, sent[li])
+    no_cs = has_start & ~hex_ok & ~bad_cs_field
     truncated = np.zeros_like(no_cs)
     if not terminated and no_cs.size:
         truncated[-1] = no_cs[-1]  # a last line cut off mid-sentence looks like one without checksum
@@ -1120,9 +1135,13 @@ def _resolve_times(line: np.ndarray, tod: np.ndarray, own_day: np.ndarray, defau
     return out
 
 
+_TIME_SOURCES = np.array(["none", "interpolated", "previous", "logger"], dtype="U12")
+
+
 def _interp_untimed(u_line: np.ndarray, ref_line: np.ndarray, ref_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Times of untimed sentences by line index between the timed ones: (int64 ns, time_source)."""
-    src = np.full(u_line.size, "none", dtype="U12")
+    """Times of untimed sentences by line index between the timed ones: (int64 ns, time_source as an index
+    into _TIME_SOURCES)."""
+    src = np.zeros(u_line.size, dtype=np.int8)  # index into _TIME_SOURCES
     out = np.full(u_line.size, _NAT_I8, dtype=np.int64)
     if ref_line.size == 0 or u_line.size == 0:
         return out, src
@@ -1132,8 +1151,8 @@ def _interp_untimed(u_line: np.ndarray, ref_line: np.ndarray, ref_t: np.ndarray)
     rel = (ref_t - ref_t[0]).astype(np.float64)  # offsets keep ns precision in float64
     out[mid] = ref_t[0] + np.round(np.interp(u_line[mid], ref_line, rel)).astype(np.int64)
     out[after] = ref_t[-1]
-    src[mid] = "interpolated"
-    src[after] = "previous"
+    src[mid] = 1
+    src[after] = 2
     return out, src
 
 
@@ -1233,6 +1252,8 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     type_of = np.array([type_names.index(k[0]) if k is not None else -1 for k in keys] + [-1], dtype=np.int16)
     talker_of = np.array([k[1] if k is not None else "" for k in keys] + [""], dtype="U2")
     tcode = type_of[addr]
+    addr_of_line = np.full(total, len(heads), dtype=np.int64)
+    addr_of_line[sent_idx] = addr
     bad_addr = tcode < 0
     unp.add(sent_idx[bad_addr], "bad sentence address (expected letters/digits such as GPGGA)")
 
@@ -1279,7 +1300,7 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
         if li.size:
             accepted[li] = True
             counts[key] = int(li.size)
-            seen = np.flatnonzero(np.bincount(addr[np.searchsorted(sent_idx, li)], minlength=len(heads)))
+            seen = np.flatnonzero(np.bincount(addr_of_line[li], minlength=len(heads)))
             talkers[key] = sorted({str(talker_of[a]) for a in seen.tolist()})
 
     # ---- times of the timed sentences (line order across types)
@@ -1337,14 +1358,14 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
         t, src = _interp_untimed(li, ref_line, ref_t)
         has = lg != _NAT_I8
         t[has] = lg[has]
-        src[has] = "logger"
+        src[has] = 3
         if repair_clock is not None and ref_line.size:  # interpolated between two suspect timed sentences
             k = np.searchsorted(ref_line, li)
             before = suspect[ref_line[np.maximum(k - 1, 0)]]
             after = suspect[ref_line[np.minimum(k, ref_line.size - 1)]] | (k == ref_line.size)
             across = (k > 0) & before & after
             suspect[li[~has & across]] = True
-        return _ns(t), _ns(logger[li]), src
+        return _ns(t), _ns(logger[li]), _TIME_SOURCES[src]
 
     fixes, fix_sentences, fixes_merged = _merge_fixes(
         {k: (_ns(t_ns[np.searchsorted(t_li, dec[k][0])]), dec[k][0], dec[k][1]) for k in FIX_TYPES if k in dec},
@@ -1358,7 +1379,7 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     depths: dict[str, Depths] = {}
     for k in (k for k in DEPTH_TYPES if k in dec):
         li, c = dec[k]
-        talker = talker_of[addr[np.searchsorted(sent_idx, li)]]
+        talker = talker_of[addr_of_line[li]]
         depths[k] = Depths(*untimed(li), c["depth_m"], c["offset_m"], np.full(li.size, k, dtype="U3"), talker, li + 1)
     li = dec["HDT"][0] if "HDT" in dec else e_i
     headings = Headings(*untimed(li), dec["HDT"][1]["heading_deg"] if "HDT" in dec else e_f, li + 1)
