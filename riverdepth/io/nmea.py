@@ -340,10 +340,10 @@ def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
     """Bytes ``fs:fs+ln`` of each row as ``k`` words (rows, k), zero beyond ``ln`` (≤ 8k); see :func:`_word`."""
     if k == 1:
         return _word(u, fs, ln)[:, None]
-    out = np.empty((fs.size, k), dtype=np.uint64)
+    out = np.empty((k, fs.size), dtype=np.uint64)  # word by word: each written in one contiguous run
     for j in range(k):
-        out[:, j] = _word(u, fs + 8 * j, ln - 8 * j)
-    return out
+        out[j] = _word(u, fs + 8 * j, ln - 8 * j)
+    return out.T
 
 
 def _distinct(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -546,6 +546,10 @@ class _Fields:
             first = _first_rows(code)
             v[odd] = [_num(self.raw(k, int(i))) for i in first[odd]]
         return v[code], ln[code]
+
+    @property
+    def used_pandas(self) -> bool:
+        return self._pandas is not None
 
     def pandas(self) -> _PandasFields:
         if self._pandas is None:
@@ -1209,8 +1213,29 @@ def _decode(key: str, li: np.ndarray, sc: _Scan, unp: _Unparseable) -> tuple[np.
     decoder, str_fields = _DECODERS[key]
     if li.size == 0:
         return li, {}
-    chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
-    cols = decoder(chk)
+    # A record is a function of its sentence body alone, and a log repeats bodies (a sounder's DPT at one depth,
+    # one offset): each distinct body is decoded once, on its first line, unless a field needs pandas, which
+    # reads a column of all lines at once (and may read one text two ways): then every line is decoded.
+    body_len = sc.body_end[li] - sc.sent[li] - 1
+    nw = -(-int(body_len.max()) // 8)
+    code = first = None
+    if 2 <= nw <= 16:
+        code, first = _distinct(_words(sc.u64, sc.sent[li] + 1, body_len, nw))
+    if code is None or first.size == li.size:
+        chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
+        cols = decoder(chk)
+    else:
+        chk = _Checks(key, _Fields(sc, li[first], nf[first], str_fields), nf[first])
+        cols = decoder(chk)
+        if chk.fd.used_pandas:
+            chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
+            cols = decoder(chk)
+        else:
+            reason = chk.reason
+            chk.bad = chk.bad[code]
+            chk.reason = {i: reason[int(c)] for i, c in zip(np.flatnonzero(chk.bad).tolist(),
+                                                              code[chk.bad].tolist())}
+            cols = {c: v[code] for c, v in cols.items()}
     if chk.bad.any():
         bi = np.flatnonzero(chk.bad)
         unp.add(li[bi], [chk.reason[int(i)] for i in bi])
