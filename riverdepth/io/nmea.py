@@ -2,8 +2,11 @@
 
 The reader sorts every line of a log into exactly one bucket — a decoded record, a sentence of a type that
 is counted but not decoded, a checksum failure, an unparseable line, a comment or a blank line — and
-:meth:`NmeaLog.reconcile` checks that the buckets add up. Checksums, line splitting and whitespace
-stripping are done with numpy over the file's bytes; fields are converted column by column.
+:meth:`NmeaLog.reconcile` checks that the buckets add up. Everything is done with numpy over the file's bytes,
+with no loop over lines: line splitting, whitespace stripping and sentence starts from one pick of the bytes that
+matter, checksums 8 bytes at a time, fields read as 8-byte words, and each distinct value (sentence body, field,
+address, logger minute) converted once (a sounder log repeats most of them). Numbers that are not plain decimals
+are read by pandas' C parser, as they always were.
 
 Decoded types (any talker, ``$`` or ``!`` start): GGA, GNS, GLL, RMC, ZDA (they carry a time of day; RMC
 and ZDA also a date), DBT, DPT, DBS, HDT, VTG (they carry no time: they get the logger timestamp of their
@@ -1219,7 +1222,7 @@ def _decode(key: str, li: np.ndarray, sc: _Scan, unp: _Unparseable) -> tuple[np.
     body_len = sc.body_end[li] - sc.sent[li] - 1
     nw = -(-int(body_len.max()) // 8)
     code = first = None
-    if 2 <= nw <= 16:
+    if nw <= 16:
         code, first = _distinct(_words(sc.u64, sc.sent[li] + 1, body_len, nw))
     if code is None or first.size == li.size:
         chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
