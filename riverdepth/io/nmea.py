@@ -320,6 +320,7 @@ _P10 = 10.0 ** np.arange(23)  # exact in float64
 _LOW = np.array([(1 << (8 * r)) - 1 for r in range(8)] + [2**64 - 1], dtype=np.uint64)  # the low r bytes
 _LONG = np.uint64(0x0100)  # the words of a field too long to hold: a NUL then a 1, which no field starts with
 _MAX_WORDS = 4  # fields up to 32 bytes are read as words
+_MIX = np.uint64(0x9E3779B97F4A7C15)  # an odd multiplier that spreads the bits of a word (Fibonacci hashing)
 
 
 def _unaligned_words(data: bytes) -> np.ndarray:
@@ -351,18 +352,35 @@ def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
 
 def _distinct(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rows of a (rows, k) word matrix → (code per row, first row of each code), codes in order of appearance.
-    Runs of equal rows (a log's offsets, minutes, the stamp a DPT and DBT share) are taken once."""
+    Runs of equal rows (a log's offsets, minutes, the stamp a DPT and DBT share) are taken once. Column by
+    column (the matrices of :func:`_words` are stored so)."""
+    cols = [np.ascontiguousarray(words[:, j]) for j in range(words.shape[1])]
     n = words.shape[0]
     start = np.ones(n, dtype=bool)
-    if n:
-        start[1:] = np.any(words[1:] != words[:-1], axis=1) if words.shape[1] > 1 else words[1:, 0] != words[:-1, 0]
+    if n > 1:
+        change = cols[0][1:] != cols[0][:-1]
+        for c in cols[1:]:
+            change |= c[1:] != c[:-1]
+        start[1:] = change
     heads = np.flatnonzero(start)
-    w = words[heads]
-    code, _ = pd.factorize(w[:, 0])
-    for j in range(1, w.shape[1]):
-        c, u = pd.factorize(w[:, j])
-        code, _ = pd.factorize(code * len(u) + c)
-    return code[np.cumsum(start) - 1], heads[_first_rows(code)]
+    if heads.size < n:
+        cols = [c[heads] for c in cols]
+    if len(cols) == 1:
+        code, _ = pd.factorize(cols[0])
+        first = _first_rows(code)
+    else:  # one factorize of a hash of the words, checked: rows with one code must have the same words
+        h = cols[0] * _MIX
+        for c in cols[1:]:
+            h = (h ^ (h >> np.uint64(31)) ^ c) * _MIX
+        code, _ = pd.factorize(h)
+        first = _first_rows(code)
+        if not all(np.array_equal(c[first][code], c) for c in cols):  # a collision: word by word
+            code, _ = pd.factorize(cols[0])
+            for c in cols[1:]:
+                cc, u = pd.factorize(c)
+                code, _ = pd.factorize(code * len(u) + cc)
+            first = _first_rows(code)
+    return (code[np.cumsum(start) - 1] if heads.size < n else code), heads[first]
 
 
 def _first_rows(code: np.ndarray) -> np.ndarray:

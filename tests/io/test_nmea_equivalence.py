@@ -239,6 +239,19 @@ def test_fuzz_clock_steps_same_as_before(tmp_path, picks):
     _check(tmp_path, _lines(lines))
 
 
+def test_distinct_values_exact_also_when_the_hash_collides(monkeypatch):
+    """Distinct rows of words are found exactly, by the hash or, when two rows share a hash, word by word."""
+    from riverdepth.io import nmea
+
+    w = np.random.default_rng(1).integers(0, 4, (5000, 3)).astype(np.uint64)
+    distinct = {tuple(r) for r in w.tolist()}
+    for mix in (nmea._MIX, np.uint64(0)):  # a zero multiplier makes every row collide
+        monkeypatch.setattr(nmea, "_MIX", mix)
+        code, first = nmea._distinct(w.T.copy().T)
+        assert np.array_equal(w[first][code], w) and len(first) == len(distinct)
+        assert np.all(np.diff(code[first]) == 1)  # numbered in order of appearance
+
+
 # ------------------------------------------------------------------ the real sample logs
 
 
