@@ -967,7 +967,8 @@ def _logger_times(u: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.nda
     naive = 0
     for w in np.flatnonzero(np.bincount(length[length <= 35], minlength=1)).tolist():
         rows = np.flatnonzero(length == w)
-        words = _words(u, ps[rows], length[rows], max(-(-w // 8), 1))
+        every = rows.size == n  # a log's stamps usually have one length
+        words = _words(u, ps if every else ps[rows], length if every else length[rows], max(-(-w // 8), 1))
         t = np.full(rows.size, _NAT_I8, dtype=np.int64)
         ok = np.zeros(rows.size, dtype=bool)
         hcode, hfirst = _distinct(words[:, :2])
@@ -982,12 +983,14 @@ def _logger_times(u: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.nda
                 tcode = hcode
                 ok_t, delta_t, naive_t = _iso_tail(np.zeros((hfirst.size, 0), np.uint8), w, zulu15)
             ok = iso & ok_h[hcode] & ok_t[tcode]
-            t[ok] = base_h[hcode[ok]] + delta_t[tcode[ok]]
+            t = np.where(ok, base_h[hcode] + delta_t[tcode], _NAT_I8)
             naive += int(np.count_nonzero(ok & naive_t[tcode]))
         ep = np.flatnonzero(~iso)
         if ep.size and w <= 20:
             t_ep, ok_ep = _epoch(words[ep].view(np.uint8)[:, :w], w)
             t[ep], ok[ep] = t_ep, ok_ep
+        if every:
+            return np.where(ok, t, _NAT_I8), ~ok, naive
         out[rows] = np.where(ok, t, _NAT_I8)
         bad[rows] = ~ok
     return out, bad, naive
@@ -1313,14 +1316,14 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     logger = np.full(total, _NAT_I8, dtype=np.int64)
     pre = sent_idx[good & (sc.sent[sent_idx] > sc.starts[sent_idx])]
     if pre.size:
-        pe = sc.sent[pre].copy()
+        pe, ps = sc.sent[pre], sc.starts[pre]
         sep = np.zeros(256, dtype=bool)
         sep[[9, 32, 44, 59]] = True  # tab, space, comma, semicolon
-        j = np.arange(pre.size)
+        j = np.flatnonzero((pe > ps) & sep[sc.arr[pe - 1]])
         while j.size:  # strip the separators before the '$'
-            j = j[(pe[j] > sc.starts[pre[j]]) & sep[sc.arr[pe[j] - 1]]]
             pe[j] -= 1
-        lt, lbad, naive = _logger_times(sc.u64, sc.starts[pre], pe)
+            j = j[(pe[j] > ps[j]) & sep[sc.arr[pe[j] - 1]]]
+        lt, lbad, naive = _logger_times(sc.u64, ps, pe)
         logger[pre] = lt
         unp.add(pre[lbad], "text before the sentence is not a logger timestamp (ISO 8601 or epoch seconds)")
         drop = np.zeros(total, dtype=bool)
