@@ -829,23 +829,24 @@ def _fold(x: np.ndarray) -> np.ndarray:
     return (x & np.uint64(0xFF)).astype(np.int16)
 
 
-def _xor_ranges(u: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """XOR of the bytes ``a:b`` for each pair, 8 bytes at a time (``u`` from :func:`_unaligned_words`); a pass
-    takes the next word of every range that is not done, so it costs the bytes of the ranges, not of the file."""
-    left = b - a
-    acc = np.zeros(a.size, dtype=np.uint64)
-    j, act = 0, None  # all rows while most are not done, then only those that are not
-    while True:
-        if act is None:
-            acc ^= _word(u, a + j, left - j)
-        else:
-            acc[act] ^= _word(u, a[act] + j, left[act] - j)
-        j += 8
-        act = np.flatnonzero(left > j) if act is None else act[left[act] > j]
-        if not act.size:
-            return _fold(acc)
-        if act.size > a.size // 2:
-            act = None
+_LOW_BYTES = _LOW[:8]
+
+
+def _xor_ranges(data: bytes, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """XOR of the bytes ``data[a:b]`` for each pair, from a prefix XOR over the file's aligned 8-byte words (one
+    pass, then four lookups a range): the bytes [a, b) are the words from a's to b's, less the bytes of a's word
+    before a, plus those of b's word before b."""
+    nw = len(data) // 8
+    words = np.frombuffer(data, dtype="<u8", count=nw)
+    tail = np.frombuffer(data[nw * 8:].ljust(8, b"\0"), dtype="<u8")[0]  # the last, partial word
+    prefix = np.zeros(nw + 1, dtype=np.uint64)
+    np.bitwise_xor.accumulate(words, out=prefix[1:])
+
+    def word(q):
+        return np.where(q < nw, words[np.minimum(q, nw - 1)], tail) if nw else np.full(q.size, tail)
+
+    qa, qb = a >> 3, b >> 3
+    return _fold(prefix[qb] ^ prefix[qa] ^ (word(qa) & _LOW_BYTES[a & 7]) ^ (word(qb) & _LOW_BYTES[b & 7]))
 
 
 def _first_at_or_after(pos: np.ndarray, at: np.ndarray, none: int) -> np.ndarray:
@@ -911,7 +912,7 @@ def _scan(data: bytes) -> _Scan:
     cs_fail = np.zeros_like(hex_ok)
     hi = np.flatnonzero(hex_ok)
     if hi.size:
-        cs_fail[hi] = _xor_ranges(u64, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
+        cs_fail[hi] = _xor_ranges(data, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
     commas = pick[val == ord(",")]
     comma_first = np.searchsorted(commas, sent)  # a sentence's field k ends at commas[comma_first + k]
     n_fields = 1 + np.searchsorted(commas, body_end) - comma_first
