@@ -2,8 +2,11 @@
 
 The reader sorts every line of a log into exactly one bucket — a decoded record, a sentence of a type that
 is counted but not decoded, a checksum failure, an unparseable line, a comment or a blank line — and
-:meth:`NmeaLog.reconcile` checks that the buckets add up. Checksums, line splitting and whitespace
-stripping are done with numpy over the file's bytes; fields are converted column by column.
+:meth:`NmeaLog.reconcile` checks that the buckets add up. Everything is done with numpy over the file's bytes,
+with no loop over lines: line splitting, whitespace stripping and sentence starts from one pick of the bytes that
+matter, checksums 8 bytes at a time, fields read as 8-byte words, and each distinct value (sentence body, field,
+address, logger minute) converted once (a sounder log repeats most of them). Numbers that are not plain decimals
+are read by pandas' C parser, as they always were.
 
 Decoded types (any talker, ``$`` or ``!`` start): GGA, GNS, GLL, RMC, ZDA (they carry a time of day; RMC
 and ZDA also a date), DBT, DPT, DBS, HDT, VTG (they carry no time: they get the logger timestamp of their
@@ -311,8 +314,121 @@ def _num(s: str) -> float:
     return v if v - v == 0.0 else np.inf
 
 
-class _Fields:
-    """The fields of one sentence type's lines, read by pandas' C parser.
+_P10 = 10.0 ** np.arange(23)  # exact in float64
+
+
+_LOW = np.array([(1 << (8 * r)) - 1 for r in range(8)] + [2**64 - 1], dtype=np.uint64)  # the low r bytes
+_LONG = np.uint64(0x0100)  # the words of a field too long to hold: a NUL then a 1, which no field starts with
+_MAX_WORDS = 4  # fields up to 32 bytes are read as words
+_MIX = np.uint64(0x9E3779B97F4A7C15)  # an odd multiplier that spreads the bits of a word (Fibonacci hashing)
+
+
+def _unaligned_words(data: bytes) -> np.ndarray:
+    """Word i of the result is the bytes ``data[i:i+8]`` as a little-endian uint64 (a view, no copy)."""
+    buf = data if len(data) >= 16 else data + bytes(16)
+    return np.ndarray((len(buf) - 7,), dtype="<u8", buffer=buf, strides=(1,))
+
+
+def _word(u: np.ndarray, p: np.ndarray, ln: np.ndarray) -> np.ndarray:
+    """The bytes ``p:p+ln`` (``ln`` clipped to 0–8) of each row as a little-endian word, zero beyond ``ln``; ``u``
+    from :func:`_unaligned_words`. Near the end of the file a word is read from the last one and shifted."""
+    last = u.size - 1
+    w = u[np.minimum(p, last)]
+    late = np.flatnonzero(p > last)
+    if late.size:
+        w[late] >>= (np.minimum(p[late] - last, 7) * 8).astype(np.uint64)
+    return w & _LOW.take(ln, mode="clip")
+
+
+def _words(u: np.ndarray, fs: np.ndarray, ln: np.ndarray, k: int) -> np.ndarray:
+    """Bytes ``fs:fs+ln`` of each row as ``k`` words (rows, k), zero beyond ``ln`` (≤ 8k); see :func:`_word`."""
+    if k == 1:
+        return _word(u, fs, ln)[:, None]
+    out = np.empty((k, fs.size), dtype=np.uint64)  # word by word: each written in one contiguous run
+    for j in range(k):
+        out[j] = _word(u, fs + 8 * j, ln - 8 * j)
+    return out.T
+
+
+def _distinct(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of a (rows, k) word matrix → (code per row, first row of each code), codes in order of appearance.
+    Runs of equal rows (a log's offsets, minutes, the stamp a DPT and DBT share) are taken once. Column by
+    column (the matrices of :func:`_words` are stored so)."""
+    cols = [np.ascontiguousarray(words[:, j]) for j in range(words.shape[1])]
+    n = words.shape[0]
+    start = np.ones(n, dtype=bool)
+    if n > 1:
+        change = cols[0][1:] != cols[0][:-1]
+        for c in cols[1:]:
+            change |= c[1:] != c[:-1]
+        start[1:] = change
+    heads = np.flatnonzero(start)
+    if heads.size < n:
+        cols = [c[heads] for c in cols]
+    if len(cols) == 1:
+        code, _ = pd.factorize(cols[0])
+        first = _first_rows(code)
+    else:  # one factorize of a hash of the words, checked: rows with one code must have the same words
+        h = cols[0] * _MIX
+        for c in cols[1:]:
+            h = (h ^ (h >> np.uint64(31)) ^ c) * _MIX
+        code, _ = pd.factorize(h)
+        first = _first_rows(code)
+        if not all(np.array_equal(c[first][code], c) for c in cols):  # a collision: word by word
+            code, _ = pd.factorize(cols[0])
+            for c in cols[1:]:
+                cc, u = pd.factorize(c)
+                code, _ = pd.factorize(code * len(u) + cc)
+            first = _first_rows(code)
+    return (code[np.cumsum(start) - 1] if heads.size < n else code), heads[first]
+
+
+def _first_rows(code: np.ndarray) -> np.ndarray:
+    """The first row of each code of a factorization (codes numbered in order of appearance: where the running
+    maximum rises)."""
+    return np.flatnonzero(np.concatenate(([True], code[1:] > np.maximum.accumulate(code)[:-1])))
+
+
+def _decimals(m: np.ndarray, ln: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Fields (rows of the byte matrix ``m``, zero beyond their lengths ``ln``) → (float64, NaN when empty; mask
+    of the plain decimals ``-?d+(.d+)?`` of at most 16 characters and 15 digits, other than '-0'). A plain
+    decimal's value is its digits as an exact integer divided by an exact power of ten: the correctly rounded
+    value, as Python's ``float`` and pandas' C parser (``precise_xstrtod``, exact below 17 digits) give. Values
+    outside the mask are NaN here: the caller parses them as before."""
+    n = ln.size
+    val = np.full(n, np.nan)
+    plain = np.zeros(n, dtype=bool)
+    fit = (ln > 0) & (ln <= 16)
+    if not fit.any():
+        return val, plain
+    w = int(ln[fit].max())
+    m = np.where(fit[:, None], m[:, :w], 0)
+    neg = m[:, 0] == ord("-")
+    d = m - np.uint8(48)  # wraps: digits are 0..9, everything else ≥ 10
+    isd = d < 10
+    isdot = m == ord(".")
+    cols = np.arange(w)
+    body = (cols < ln[:, None]) & ~((cols == 0) & neg[:, None])
+    ndig = np.count_nonzero(isd, axis=1)
+    ndot = np.count_nonzero(isdot, axis=1)
+    dotpos = np.argmax(isdot, axis=1)
+    start = neg.astype(np.int64)
+    mant = np.zeros(n, dtype=np.int64)
+    for j in range(w):  # Horner over the digit columns (at most 16)
+        mant = np.where(isd[:, j], mant * 10 + d[:, j], mant)
+    plain = (fit & ~np.any(body & ~isd & ~isdot, axis=1) & (ndig >= 1) & (ndig <= 15)
+             & ((ndot == 0) | ((ndot == 1) & (dotpos > start) & (dotpos < ln - 1)))
+             & ~(neg & (mant == 0) & (ndot == 0)))  # '-0': pandas reads an integer column's -0 as 0
+    frac = np.where(ndot == 1, ln - 1 - dotpos, 0)
+    v = mant / _P10[np.clip(frac, 0, 22)]
+    v = np.where(neg, -v, v)
+    val[plain] = v[plain]
+    return val, plain
+
+
+class _PandasFields:
+    """The fields of one sentence type's lines, read by pandas' C parser: the reading of numeric fields that are
+    not plain decimals (:func:`_decimals`), kept so that such values come out as they always did.
 
     Field ``k`` counts from the address (field 0), as in the NMEA standard; ``n_cols`` is the largest
     number of fields in a line. Columns that should hold
@@ -358,6 +474,113 @@ class _Fields:
         return v, bad
 
 
+class _Fields:
+    """The fields of one sentence type's lines (0-based line indices ``li``), read from the file's bytes.
+
+    Field ``k`` counts from the address (field 0), as in the NMEA standard; a field beyond a line's last is
+    empty. Numbers are read by :func:`_decimals`; a numeric field with any value that is not a plain decimal
+    is read for all lines of the type by :class:`_PandasFields`, as before.
+    """
+
+    def __init__(self, sc: _Scan, li: np.ndarray, n_fields: np.ndarray, str_fields: Iterable[int]):
+        self.sc, self.li, self.nf, self.n = sc, li, n_fields, li.size
+        self.n_cols, self.nf_min = int(n_fields.max()), int(n_fields.min())
+        self.str_fields = tuple(str_fields)
+        self._bounds: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._distinct: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._pandas: _PandasFields | None = None
+
+    def bounds(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Byte offsets (start, length) of field ``k`` in every line (length 0 when empty or absent)."""
+        if k not in self._bounds:
+            sc, li, nf = self.sc, self.li, self.nf
+            be = sc.body_end[li]
+            c0 = sc.comma_first[li]
+            top = max(sc.commas.size - 1, 0)
+            if k == 0:
+                fs = sc.sent[li] + 1
+                fe = np.where(nf > 1, sc.commas[np.clip(c0, 0, top)] if sc.commas.size else be, be)
+            elif self.nf_min > k + 1:  # the field and a comma after it in every line
+                fs = sc.commas[c0 + (k - 1)] + 1
+                fe = sc.commas[c0 + k]
+            elif self.nf_min > k:  # the field in every line, the last one in some
+                fs = sc.commas[c0 + (k - 1)] + 1
+                fe = np.where(k < nf - 1, sc.commas[np.minimum(c0 + k, top)], be)
+            else:
+                has = k < nf
+                j = np.clip(c0 + k - 1, 0, top)
+                fs = np.where(has, sc.commas[j] + 1, 0) if sc.commas.size else np.zeros(self.n, np.int64)
+                nxt = sc.commas[np.clip(c0 + k, 0, top)] if sc.commas.size else be
+                fe = np.where(has, np.where(k < nf - 1, nxt, be), 0)
+            self._bounds[k] = (fs, fe - fs)
+        return self._bounds[k]
+
+    def distinct(self, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Field ``k``'s distinct values: (code per row, their bytes as a (values, 8·words) matrix, their lengths).
+        A log repeats most field values (depths to the centimetre, one offset, one talker): each distinct value
+        is parsed once. Fields over 32 bytes share one code (their matrix row is not their text)."""
+        if k not in self._distinct:
+            fs, ln = self.bounds(k)
+            nw = min(max(-(-int(ln.max()) // 8), 1), _MAX_WORDS) if self.n else 1
+            words = _words(self.sc.u64, fs, ln, nw)
+            words[ln > 8 * nw] = _LONG
+            code, first = _distinct(words)
+            self._distinct[k] = (code, words[first].view(np.uint8).reshape(first.size, 8 * nw), ln[first])
+        return self._distinct[k]
+
+    def raw(self, k: int, i: int) -> str:
+        """Field ``k`` of row ``i`` as text."""
+        fs, ln = self.bounds(k)
+        return self.sc.data[fs[i]:fs[i] + ln[i]].decode("latin-1")
+
+    def text(self, k: int) -> np.ndarray:
+        """Field ``k`` as a str array ('' when empty or absent)."""
+        code, m, ln = self.distinct(k)
+        w = int(ln.max()) if ln.size else 0
+        if w > 8 * _MAX_WORDS:  # a long field (garbage): the text of each value
+            return np.array([self.raw(k, i) for i in range(self.n)], dtype=object)
+        # latin-1: one byte is one code point, so widened bytes are the UCS-4 text
+        w = max(w, 1)
+        return np.ascontiguousarray(m[:, :w]).astype(np.uint32).view(f"U{w}").reshape(ln.size)[code]
+
+    def num(self, k: int, rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Field ``k`` as float64 (NaN when empty) and a mask of values that are not finite numbers; only the
+        values of ``rows`` (default: all) are used. Other values (NaN, not marked) may be left unread."""
+        code, m, ln = self.distinct(k)
+        v, plain = _decimals(m, ln)
+        odd = ~plain & (ln > 0)
+        if odd.any():
+            used = np.ones(self.n, dtype=bool) if rows is None else rows
+            # pandas reads every value of the column, and how (its type for the column) may depend on all of
+            # them; the values of `rows` come out the same if all are plain and none is zero (a zero read as
+            # a number in a column of mixed type would become NaN through _num)
+            if np.any(odd[code] & used) or np.any((v[code] == 0) & used):
+                return self.pandas().num(k)
+        return v[code], np.zeros(self.n, dtype=bool)
+
+    def plain_or_num(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Field ``k`` through Python's float (:func:`_num`, inf: not a number) and its lengths."""
+        code, m, ln = self.distinct(k)
+        v, plain = _decimals(m, ln)
+        odd = np.flatnonzero(~plain & (ln > 0))
+        if odd.size:
+            first = _first_rows(code)
+            v[odd] = [_num(self.raw(k, int(i))) for i in first[odd]]
+        return v[code], ln[code]
+
+    @property
+    def used_pandas(self) -> bool:
+        return self._pandas is not None
+
+    def pandas(self) -> _PandasFields:
+        if self._pandas is None:
+            sc, data = self.sc, self.sc.data
+            joined = "\n".join([data[a + 1:b].decode("latin-1")
+                                for a, b in zip(sc.sent[self.li].tolist(), sc.body_end[self.li].tolist())])
+            self._pandas = _PandasFields(joined, self.n, self.n_cols, self.str_fields)
+        return self._pandas
+
+
 class _Checks:
     """Field access for one sentence type, collecting bad-field masks; the first bad field of a row
     gives its reason."""
@@ -369,17 +592,15 @@ class _Checks:
 
     def add(self, name: str, mask: np.ndarray, k: int, accepted: str) -> None:
         new = np.flatnonzero(mask & ~self.bad)
-        if new.size:
-            col = self.fd.text(k)
-            for i in new:
-                self.reason[int(i)] = f"{self.key} field {k} ({name}) = {col[i][:20]!r} is not {accepted}"
+        for i in new.tolist():
+            self.reason[i] = f"{self.key} field {k} ({name}) = {self.fd.raw(k, i)[:20]!r} is not {accepted}"
         self.bad |= mask
 
     def text(self, k: int) -> np.ndarray:
         return self.fd.text(k)
 
     def floats(self, name: str, k: int, accepted: str = "a number", rows: np.ndarray | None = None) -> np.ndarray:
-        v, bad = self.fd.num(k)
+        v, bad = self.fd.num(k, rows)
         self.add(name, bad if rows is None else bad & rows, k, accepted)
         return v
 
@@ -391,9 +612,7 @@ class _Checks:
 
     def tod(self, k: int) -> np.ndarray:
         """'hhmmss[.sss]' → seconds of day (NaN when empty), rounded to the microsecond."""
-        col = self.fd.text(k)
-        v = np.fromiter(map(_num, col), dtype=np.float64, count=self.fd.n)
-        lens = np.fromiter(map(len, col), dtype=np.int64, count=self.fd.n)
+        v, lens = self.fd.plain_or_num(k)
         with np.errstate(invalid="ignore"):
             hh = np.floor(v / 1e4)
             mm = np.floor(v / 100.0) - hh * 100.0
@@ -423,9 +642,15 @@ class _Checks:
 
     def digits(self, name: str, k: int, widths: tuple[int, ...], accepted: str) -> np.ndarray:
         """All-digit field of an allowed width → int64; −1 when empty (bad values are marked)."""
-        col = self.fd.text(k)
-        v = np.fromiter((int(s) if s.isdigit() and s.isascii() and len(s) in widths else (-1 if not s else -2)
-                         for s in col), dtype=np.int64, count=self.fd.n)
+        code, m, ln = self.fd.distinct(k)
+        w = min(max(widths), m.shape[1])
+        d = m[:, :w].astype(np.int64) - 48
+        inside = np.arange(w) < ln[:, None]
+        alld = np.all(~inside | ((d >= 0) & (d <= 9)), axis=1)
+        val = np.zeros(ln.size, dtype=np.int64)
+        for j in range(w):
+            val = np.where(inside[:, j], val * 10 + d[:, j], val)
+        v = np.where(ln == 0, -1, np.where(np.isin(ln, widths) & alld, val, -2))[code]
         self.add(name, v == -2, k, accepted)
         return np.where(v == -2, -1, v)
 
@@ -574,13 +799,17 @@ _DECODERS = {"GGA": (_dec_gga, (1,)), "GNS": (_dec_gns, (1, 6)), "GLL": (_dec_gl
 
 @dataclass
 class _Scan:
-    arr: np.ndarray  # the file's bytes
+    data: bytes  # the file's bytes
+    arr: np.ndarray  # the same as uint8
+    u64: np.ndarray  # the same as overlapping words (:func:`_unaligned_words`)
     starts: np.ndarray  # first byte of the stripped line
     ends: np.ndarray  # one past the last byte of the stripped line
     sent: np.ndarray  # position of the '$'/'!' starting the sentence (n_bytes when none)
     body_end: np.ndarray  # position of '*' (or the line end when there is no checksum)
     comma0: np.ndarray  # first ',' after the sentence start (body_end when none)
     n_fields: np.ndarray  # fields including the address
+    commas: np.ndarray  # positions of every ','
+    comma_first: np.ndarray  # per line: index in ``commas`` of the first at or after the sentence start
     blank: np.ndarray
     comment: np.ndarray
     no_start: np.ndarray
@@ -592,6 +821,34 @@ class _Scan:
     no_cs: np.ndarray
 
 
+def _fold(x: np.ndarray) -> np.ndarray:
+    """XOR of the 8 bytes of each uint64."""
+    x = x ^ (x >> np.uint64(32))
+    x = x ^ (x >> np.uint64(16))
+    x = x ^ (x >> np.uint64(8))
+    return (x & np.uint64(0xFF)).astype(np.int16)
+
+
+_LOW_BYTES = _LOW[:8]
+
+
+def _xor_ranges(data: bytes, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """XOR of the bytes ``data[a:b]`` for each pair, from a prefix XOR over the file's aligned 8-byte words (one
+    pass, then four lookups a range): the bytes [a, b) are the words from a's to b's, less the bytes of a's word
+    before a, plus those of b's word before b."""
+    nw = len(data) // 8
+    words = np.frombuffer(data, dtype="<u8", count=nw)
+    tail = np.frombuffer(data[nw * 8:].ljust(8, b"\0"), dtype="<u8")[0]  # the last, partial word
+    prefix = np.zeros(nw + 1, dtype=np.uint64)
+    np.bitwise_xor.accumulate(words, out=prefix[1:])
+
+    def word(q):
+        return np.where(q < nw, words[np.minimum(q, nw - 1)], tail) if nw else np.full(q.size, tail)
+
+    qa, qb = a >> 3, b >> 3
+    return _fold(prefix[qb] ^ prefix[qa] ^ (word(qa) & _LOW_BYTES[a & 7]) ^ (word(qb) & _LOW_BYTES[b & 7]))
+
+
 def _first_at_or_after(pos: np.ndarray, at: np.ndarray, none: int) -> np.ndarray:
     """For each value of ``at``, the first element of sorted ``pos`` ≥ it (``none`` when there is none)."""
     k = np.searchsorted(pos, at)
@@ -599,11 +856,19 @@ def _first_at_or_after(pos: np.ndarray, at: np.ndarray, none: int) -> np.ndarray
 
 
 def _scan(data: bytes) -> _Scan:
-    """Split into lines, strip whitespace, find sentence starts and verify checksums, vectorised."""
+    """Split into lines, strip whitespace, find sentence starts and verify checksums, vectorised.
+
+    Every byte that the line structure depends on (LF, control characters, '$', '!', '*', ',') is ≤ ',': one
+    pass over the file picks those (about a sixth of a log's bytes), and each line finds its own among them by
+    binary search.
+    """
     arr = np.frombuffer(data, dtype=np.uint8)
+    u64 = _unaligned_words(data)
     n = arr.size
     last = n - 1
-    nl = np.flatnonzero(arr == 10)
+    pick = np.flatnonzero(arr <= ord(","))
+    val = arr[pick]
+    nl = pick[val == 10]
     starts = np.concatenate(([0], nl + 1)).astype(np.int64)
     ends = np.concatenate((nl, [n])).astype(np.int64)
     terminated = bool(starts[-1] == n)
@@ -623,9 +888,9 @@ def _scan(data: bytes) -> _Scan:
     nonempty = ends > starts
     comment = nonempty & (arr[np.clip(starts, 0, last)] == ord("#"))
     cand = nonempty & ~comment
-    sent = _first_at_or_after(np.flatnonzero((arr == ord("$")) | (arr == ord("!"))), starts, n)
+    sent = _first_at_or_after(pick[(val == ord("$")) | (val == ord("!"))], starts, n)
     has_start = cand & (sent < ends)
-    ctrl = np.flatnonzero((arr < 32) & (arr != 10))
+    ctrl = pick[(val < 32) & (val != 10)]
     control = has_start & (np.searchsorted(ctrl, ends) > np.searchsorted(ctrl, sent))
     has_start &= ~control
 
@@ -633,31 +898,44 @@ def _scan(data: bytes) -> _Scan:
     h1 = _HEX[arr[np.clip(ends - 2, 0, last)]]
     h2 = _HEX[arr[np.clip(ends - 1, 0, last)]]
     hex_ok = star_end & (h1 >= 0) & (h2 >= 0)
-    stars = np.flatnonzero(arr == ord("*"))
-    n_star = np.searchsorted(stars, ends) - np.searchsorted(stars, sent)
-    bad_cs_field = has_start & ~hex_ok & (n_star > 0)
-    no_cs = has_start & ~hex_ok & (n_star == 0)
+    bad_cs_field = has_start & ~hex_ok
+    if bad_cs_field.any():  # a '*' without its two hex digits at the end, or no checksum at all
+        stars = pick[val == ord("*")]
+        li = np.flatnonzero(bad_cs_field)
+        bad_cs_field[li] = np.searchsorted(stars, ends[li]) > np.searchsorted(stars, sent[li])
+    no_cs = has_start & ~hex_ok & ~bad_cs_field
     truncated = np.zeros_like(no_cs)
     if not terminated and no_cs.size:
         truncated[-1] = no_cs[-1]  # a last line cut off mid-sentence looks like one without checksum
     no_cs &= ~truncated
     body_end = np.where(hex_ok, ends - 3, ends)
-    # XOR of each body [sent+1, body_end) in one reduceat over interleaved bounds (lines are disjoint
-    # and ordered, so the bounds increase); an empty body reduces to 0, not to reduceat's arr[a].
     cs_fail = np.zeros_like(hex_ok)
     hi = np.flatnonzero(hex_ok)
     if hi.size:
-        a, b = sent[hi] + 1, body_end[hi]
-        bounds = np.empty(2 * hi.size, dtype=np.int64)
-        bounds[0::2], bounds[1::2] = a, b
-        calc = np.bitwise_xor.reduceat(arr, bounds)[0::2].astype(np.int16)
-        calc[a == b] = 0
-        cs_fail[hi] = calc != h1[hi] * 16 + h2[hi]
-    commas = np.flatnonzero(arr == ord(","))
-    comma0 = np.minimum(_first_at_or_after(commas, sent, n), body_end)
-    n_fields = 1 + np.searchsorted(commas, body_end) - np.searchsorted(commas, sent)
-    return _Scan(arr, starts, ends, sent, body_end, comma0, n_fields, ~nonempty, comment, cand & (sent >= ends),
-                 control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs, no_cs)
+        cs_fail[hi] = _xor_ranges(data, sent[hi] + 1, body_end[hi]) != h1[hi] * 16 + h2[hi]
+    commas = pick[val == ord(",")]
+    comma_first = np.searchsorted(commas, sent)  # a sentence's field k ends at commas[comma_first + k]
+    n_fields = 1 + np.searchsorted(commas, body_end) - comma_first
+    comma0 = np.where(n_fields > 1, commas[np.minimum(comma_first, max(commas.size - 1, 0))] if commas.size else 0,
+                      body_end)
+    return _Scan(data, arr, u64, starts, ends, sent, body_end, comma0, n_fields, commas, comma_first, ~nonempty,
+                 comment, cand & (sent >= ends), control, bad_cs_field, truncated, cs_fail, (hex_ok & ~cs_fail) | no_cs,
+                 no_cs)
+
+
+def _addresses(sc: _Scan, sent_idx: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """The address ('$GPGGA', '!AIVDM') of each sentence line ``sent_idx`` as (code per line, the distinct
+    addresses as text; code ``len(addresses)``: one longer than any address can be). The addresses' bytes are
+    packed into 8-byte words and the words factorized, so the text is made once per distinct address."""
+    a = sc.sent[sent_idx]
+    hl = sc.comma0[sent_idx] - a
+    too_long = hl > 17  # '$' and at most 16 letters or digits
+    if not sent_idx.size:
+        return np.zeros(0, dtype=np.int64), []
+    width = -(-int(np.minimum(hl, 17).max()) // 8) * 8
+    code, first = _distinct(_words(sc.u64, a, np.where(too_long, 0, hl), width // 8))
+    heads = [sc.data[i:i + k].decode("latin-1") for i, k in zip(a[first].tolist(), hl[first].tolist())]
+    return np.where(too_long, len(heads), code), heads
 
 
 def _address_key(head: str) -> tuple[str, str] | None:
@@ -673,95 +951,154 @@ def _address_key(head: str) -> tuple[str, str] | None:
 # --------------------------------------------------------------------------------------------- logger time
 
 
-def _logger_times(arr: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-    """Parse logger timestamps in ``arr[ps:pe]`` → (int64 ns UTC, bad mask, count without zone).
+def _logger_times(u: np.ndarray, ps: np.ndarray, pe: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+    """Parse logger timestamps in bytes ``ps:pe`` (``u`` from :func:`_unaligned_words`) → (int64 ns UTC, bad mask,
+    count without zone).
 
     ISO 8601 ``YYYY-MM-DD[T ]hh:mm[:ss[.f…]]`` followed by ``Z``, ``±hh:mm``, ``±hhmm`` or nothing (taken
-    as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. Parsed digit by digit over
-    all lines at once (byte gathers), since a logged survey has one timestamp per line.
+    as UTC), or epoch seconds with 9–10 integer digits and up to 9 decimals. A timestamp is at most 35
+    characters (ISO with nanoseconds and an offset). The stamps of each length are parsed together, digit by
+    digit over a matrix of their bytes; an ISO stamp in two parts, its first 16 bytes (date, hour, minute) and
+    the rest (seconds, fraction, zone), each distinct part once: a day's log has a few hundred minutes.
     """
     n = ps.size
     length = pe - ps
-    top = arr.size - 1
+    out = np.full(n, _NAT_I8, dtype=np.int64)
+    bad = np.ones(n, dtype=bool)
+    naive = 0
+    for w in np.flatnonzero(np.bincount(length[length <= 35], minlength=1)).tolist():
+        rows = np.flatnonzero(length == w)
+        every = rows.size == n  # a log's stamps usually have one length
+        words = _words(u, ps if every else ps[rows], length if every else length[rows], max(-(-w // 8), 1))
+        t = np.full(rows.size, _NAT_I8, dtype=np.int64)
+        ok = np.zeros(rows.size, dtype=bool)
+        hcode, hfirst = _distinct(words[:, :2])
+        head = words[hfirst].view(np.uint8)[:, :min(w, 16)]
+        iso_h, ok_h, base_h, zulu15 = _iso_head(head, w)
+        iso = iso_h[hcode]
+        if iso.any():
+            if w > 16:
+                tcode, tfirst = _distinct(words[:, 2:])
+                ok_t, delta_t, naive_t = _iso_tail(words[tfirst].view(np.uint8)[:, 16:w], w, None)
+            else:  # 16 bytes: no tail; a 'Z' in the last byte leaves no minutes
+                tcode = hcode
+                ok_t, delta_t, naive_t = _iso_tail(np.zeros((hfirst.size, 0), np.uint8), w, zulu15)
+            ok = iso & ok_h[hcode] & ok_t[tcode]
+            t = np.where(ok, base_h[hcode] + delta_t[tcode], _NAT_I8)
+            naive += int(np.count_nonzero(ok & naive_t[tcode]))
+        ep = np.flatnonzero(~iso)
+        if ep.size and w <= 20:
+            t_ep, ok_ep = _epoch(words[ep].view(np.uint8)[:, :w], w)
+            t[ep], ok[ep] = t_ep, ok_ep
+        if every:
+            return np.where(ok, t, _NAT_I8), ~ok, naive
+        out[rows] = np.where(ok, t, _NAT_I8)
+        bad[rows] = ~ok
+    return out, bad, naive
 
-    def at(off):  # byte at ps + off (off an int or an array), 0 outside the prefix
-        off = np.broadcast_to(off, ps.shape)
-        return np.where((off >= 0) & (off < length), arr[np.clip(ps + off, 0, top)], 0).astype(np.int64)
 
-    def digit(off):
-        d = at(off) - 48
-        return d, (d >= 0) & (d <= 9)
+def _byte_reader(p: np.ndarray, first: int, w: int):
+    """Helpers over the byte matrix ``p`` holding bytes ``first``… of stamps ``w`` long: ``at(j)`` the byte at
+    position j (0 outside), ``number(offsets)`` → (value, all digits), ``fraction(first, count)`` → (`count`
+    (0–9) digits from `first` padded to 9: nanoseconds, all digits)."""
+    n = p.shape[0]
+    zero = np.zeros(n, dtype=np.int64)
 
-    def number(offs):  # fixed digit positions → (value, all digits)
+    def at(j):
+        return p[:, j - first].astype(np.int64) if first <= j < w else zero
+
+    def number(offs):
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for off in offs:
-            d, isd = digit(off)
+            d = at(off) - 48
+            isd = (d >= 0) & (d <= 9)
             val, ok = val * 10 + np.where(isd, d, 0), ok & isd
         return val, ok
 
-    def fraction(first, count):  # `count` (0–9) digits from `first`, padded to 9 → (nanoseconds, all digits)
+    def fraction(start, count):
         val, ok = np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool)
         for k in range(9):
-            d, isd = digit(first + k)
-            inside = k < count
+            d = at(start + k) - 48
+            isd = (d >= 0) & (d <= 9)
+            inside = np.broadcast_to(k < count, (n,))  # count: one per row or one for all
             val = val * 10 + np.where(inside & isd, d, 0)
             ok &= ~inside | isd
         return val, ok & (count >= 0) & (count <= 9)
 
-    out = np.full(n, _NAT_I8, dtype=np.int64)
-    bad = np.ones(n, dtype=bool)
-    iso = (length >= 16) & (at(4) == ord("-")) & (at(7) == ord("-")) & np.isin(at(10), (ord("T"), ord(" "))) & (
-        at(13) == ord(":"))
-    # zone suffix; its sign must come after hh:mm (offset 16) so the date's dashes never count
-    zulu = np.isin(at(length - 1), (ord("Z"), ord("z")))
-    s6, s5 = at(length - 6), at(length - 5)
-    zh6, ok6 = number([length - 5, length - 4])
-    zm6, okm6 = number([length - 2, length - 1])
-    off6 = ~zulu & (length - 6 >= 16) & np.isin(s6, (ord("+"), ord("-"))) & (at(length - 3) == ord(":")) & ok6 & okm6
-    zh5, ok5 = number([length - 4, length - 3])
-    zm5, okm5 = number([length - 2, length - 1])
-    off5 = ~zulu & ~off6 & (length - 5 >= 16) & np.isin(s5, (ord("+"), ord("-"))) & ok5 & okm5
-    zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
-    zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
-    core = length - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
+    return at, number, fraction
+
+
+def _iso_head(p: np.ndarray, w: int):
+    """The first 16 bytes of ISO stamps ``w`` long → (ISO shape, date/hour/minute valid, their ns, 'Z' at byte
+    15 — the zone of a 16-byte stamp)."""
+    at, number, _ = _byte_reader(p, 0, w)
+    n = p.shape[0]
+    if w < 16:
+        no = np.zeros(n, dtype=bool)
+        return no, no, np.zeros(n, dtype=np.int64), no
+    iso = ((at(4) == ord("-")) & (at(7) == ord("-")) & ((at(10) == ord("T")) | (at(10) == ord(" ")))
+           & (at(13) == ord(":")))
     year, oky = number([0, 1, 2, 3])
     mon, okm = number([5, 6])
     day, okd = number([8, 9])
     hh, okh = number([11, 12])
     mi, okmi = number([14, 15])
+    days, bad_day = _days(np.where(oky & okm & okd, year, -1), mon, day)
+    ok = oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23) & (mi <= 59)
+    base = days.astype(np.int64) * _NS_PER_DAY + (hh * 3600 + mi * 60) * 10**9
+    return iso, ok, base, (at(15) == ord("Z")) | (at(15) == ord("z"))
+
+
+def _iso_tail(p: np.ndarray, w: int, zulu15):
+    """Bytes 16… of ISO stamps ``w`` long (seconds, fraction, zone) → (valid, ns to add to the head's, no zone).
+    The zone's sign must come after hh:mm (offset 16) so the date's dashes never count."""
+    at, number, fraction = _byte_reader(p, 16, w)
+    last = at(w - 1)
+    zulu = (last == ord("Z")) | (last == ord("z")) if zulu15 is None else zulu15
+    s6, s5 = at(w - 6), at(w - 5)
+    zh6, ok6 = number([w - 5, w - 4])
+    zm6, okm6 = number([w - 2, w - 1])
+    off6 = ~zulu & (w - 6 >= 16) & ((s6 == ord("+")) | (s6 == ord("-"))) & (at(w - 3) == ord(":")) & ok6 & okm6
+    zh5, ok5 = number([w - 4, w - 3])
+    zm5, okm5 = number([w - 2, w - 1])
+    off5 = ~zulu & ~off6 & (w - 5 >= 16) & ((s5 == ord("+")) | (s5 == ord("-"))) & ok5 & okm5
+    zone_min = np.where(off6, zh6 * 60 + zm6, np.where(off5, zh5 * 60 + zm5, 0))
+    zone_min = np.where((off6 & (s6 == ord("-"))) | (off5 & (s5 == ord("-"))), -zone_min, zone_min)
+    core = w - np.where(zulu, 1, np.where(off6, 6, np.where(off5, 5, 0)))
     ss, oks = number([17, 18])
     has_s = (core >= 19) & (at(16) == ord(":")) & oks
     frac, okf = fraction(20, core - 20)
     has_f = has_s & (core >= 21) & (at(19) == ord(".")) & okf
     shape_ok = (core == 16) | (has_s & (core == 19)) | has_f
-    days, bad_day = _days(np.where(oky & okm & okd, year, -1), mon, day)
-    iso_ok = (iso & shape_ok & oky & okm & okd & okh & okmi & ~bad_day & ~np.isnat(days) & (hh <= 23) & (mi <= 59)
-              & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60))
-    frac = np.where(has_f, frac, 0)
-    secs = hh * 3600 + mi * 60 + np.where(has_s, ss, 0) - zone_min * 60
-    ns = days.astype(np.int64) * _NS_PER_DAY + secs * 10**9 + frac
-    out[iso_ok] = ns[iso_ok]
-    bad[iso_ok] = False
-    naive = int((iso_ok & (core == length)).sum())
+    ok = shape_ok & (np.where(has_s, ss, 0) <= 60) & (np.abs(zone_min) < 24 * 60)
+    delta = (np.where(has_s, ss, 0) - zone_min * 60) * 10**9 + np.where(has_f, frac, 0)
+    return ok, delta, core == w
 
-    ep = ~iso
-    if ep.any():
-        nd = np.zeros(n, dtype=np.int64)  # leading digits (stop counting at the first non-digit)
-        run = np.ones(n, dtype=bool)
-        for k in range(11):
-            run &= digit(k)[1]
-            nd += run
-        sec = np.zeros(n, dtype=np.int64)
-        for k in range(10):
-            d, _ = digit(k)
-            sec = np.where(k < nd, sec * 10 + d, sec)
-        has_dot = (length > nd) & (at(nd) == ord("."))
-        efrac, okef = fraction(nd + 1, length - nd - 1)
-        ep_ok = ep & (nd >= 9) & (nd <= 10) & ((length == nd) | (has_dot & (length - nd - 1 >= 1) & okef))
+
+def _epoch(p: np.ndarray, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """Epoch-second stamps ``w`` long (9–10 integer digits, up to 9 decimals) → (int64 ns, valid)."""
+    at, number, fraction = _byte_reader(p, 0, w)
+    n = p.shape[0]
+    out = np.full(n, _NAT_I8, dtype=np.int64)
+    good = np.zeros(n, dtype=bool)
+    nd = np.zeros(n, dtype=np.int64)  # leading digits (stop counting at the first non-digit)
+    run = np.ones(n, dtype=bool)
+    for k in range(11):
+        d = at(k) - 48
+        run &= (d >= 0) & (d <= 9)
+        nd += run
+    for digits in (9, 10):
+        sel = nd == digits
+        if not sel.any():
+            continue
+        sec, _ = number(range(digits))
+        has_dot = (w > digits) & (at(digits) == ord("."))
+        efrac, okef = fraction(digits + 1, w - digits - 1)
+        ok = sel & ((w == digits) | (has_dot & (w - digits - 1 >= 1) & okef))
         val = sec * 10**9 + np.where(has_dot, efrac, 0)
-        out[ep_ok] = val[ep_ok]
-        bad[ep_ok] = False
-    return out, bad, naive
+        out[ok] = val[ok]
+        good |= ok
+    return out, good
 
 
 # --------------------------------------------------------------------------------------------- time
@@ -827,9 +1164,13 @@ def _resolve_times(line: np.ndarray, tod: np.ndarray, own_day: np.ndarray, defau
     return out
 
 
+_TIME_SOURCES = np.array(["none", "interpolated", "previous", "logger"], dtype="U12")
+
+
 def _interp_untimed(u_line: np.ndarray, ref_line: np.ndarray, ref_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Times of untimed sentences by line index between the timed ones: (int64 ns, time_source)."""
-    src = np.full(u_line.size, "none", dtype="U12")
+    """Times of untimed sentences by line index between the timed ones: (int64 ns, time_source as an index
+    into _TIME_SOURCES)."""
+    src = np.zeros(u_line.size, dtype=np.int8)  # index into _TIME_SOURCES
     out = np.full(u_line.size, _NAT_I8, dtype=np.int64)
     if ref_line.size == 0 or u_line.size == 0:
         return out, src
@@ -839,8 +1180,8 @@ def _interp_untimed(u_line: np.ndarray, ref_line: np.ndarray, ref_t: np.ndarray)
     rel = (ref_t - ref_t[0]).astype(np.float64)  # offsets keep ns precision in float64
     out[mid] = ref_t[0] + np.round(np.interp(u_line[mid], ref_line, rel)).astype(np.int64)
     out[after] = ref_t[-1]
-    src[mid] = "interpolated"
-    src[after] = "previous"
+    src[mid] = 1
+    src[after] = 2
     return out, src
 
 
@@ -873,7 +1214,7 @@ class _Unparseable:
             self.idx.append(idx)
             self.reasons.append(reason)
 
-    def report(self, text: str, sc: _Scan) -> tuple[list[tuple[int, str, str]], int]:
+    def report(self, sc: _Scan) -> tuple[list[tuple[int, str, str]], int]:
         if not self.idx:
             return [], 0
         all_i = np.concatenate(self.idx)
@@ -881,11 +1222,12 @@ class _Unparseable:
         for idx, r in zip(self.idx, self.reasons):
             reasons.extend([r] * idx.size if isinstance(r, str) else r)
         first = np.argsort(all_i, kind="stable")[:MAX_UNPARSEABLE]
-        return ([(int(all_i[i]) + 1, reasons[i], text[sc.starts[all_i[i]]:sc.ends[all_i[i]]][:60]) for i in first],
+        return ([(int(all_i[i]) + 1, reasons[i], sc.data[sc.starts[all_i[i]]:sc.ends[all_i[i]]].decode("latin-1")[:60])
+                 for i in first],
                 int(all_i.size))
 
 
-def _decode(key: str, li: np.ndarray, text: str, sc: _Scan, unp: _Unparseable) -> tuple[np.ndarray, dict]:
+def _decode(key: str, li: np.ndarray, sc: _Scan, unp: _Unparseable) -> tuple[np.ndarray, dict]:
     """Decode the sentences of one type at line indices ``li`` → (line indices kept, columns)."""
     nf = sc.n_fields[li]
     short = nf < _MIN_FIELDS[key]
@@ -896,10 +1238,29 @@ def _decode(key: str, li: np.ndarray, text: str, sc: _Scan, unp: _Unparseable) -
     decoder, str_fields = _DECODERS[key]
     if li.size == 0:
         return li, {}
-    # whole bodies, address included: no row is ever blank and field k is column k
-    joined = "\n".join([text[a + 1:b] for a, b in zip(sc.sent[li].tolist(), sc.body_end[li].tolist())])
-    chk = _Checks(key, _Fields(joined, li.size, int(nf.max()), str_fields), nf)
-    cols = decoder(chk)
+    # A record is a function of its sentence body alone, and a log repeats bodies (a sounder's DPT at one depth,
+    # one offset): each distinct body is decoded once, on its first line, unless a field needs pandas, which
+    # reads a column of all lines at once (and may read one text two ways): then every line is decoded.
+    body_len = sc.body_end[li] - sc.sent[li] - 1
+    nw = -(-int(body_len.max()) // 8)
+    code = first = None
+    if nw <= 16:
+        code, first = _distinct(_words(sc.u64, sc.sent[li] + 1, body_len, nw))
+    if code is None or first.size == li.size:
+        chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
+        cols = decoder(chk)
+    else:
+        chk = _Checks(key, _Fields(sc, li[first], nf[first], str_fields), nf[first])
+        cols = decoder(chk)
+        if chk.fd.used_pandas:
+            chk = _Checks(key, _Fields(sc, li, nf, str_fields), nf)
+            cols = decoder(chk)
+        else:
+            reason = chk.reason
+            chk.bad = chk.bad[code]
+            chk.reason = {i: reason[int(c)] for i, c in zip(np.flatnonzero(chk.bad).tolist(),
+                                                              code[chk.bad].tolist())}
+            cols = {c: v[code] for c, v in cols.items()}
     if chk.bad.any():
         bi = np.flatnonzero(chk.bad)
         unp.add(li[bi], [chk.reason[int(i)] for i in bi])
@@ -925,7 +1286,6 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     if not data:
         raise InputFormatError(f"{path}: file is empty (expected NMEA 0183 sentences such as '$GPGGA,...*hh')")
     sc = _scan(data)
-    text = data.decode("latin-1")  # one char per byte, so byte offsets index the text
     total = int(sc.starts.size)
     anomalies = _Anomalies()
     unp = _Unparseable()
@@ -934,19 +1294,22 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     unp.add(np.flatnonzero(sc.bad_cs_field), "'*' not followed by two hex digits at the end of the line")
     unp.add(np.flatnonzero(sc.truncated), "truncated last line (no newline and no checksum)")
 
-    # ---- address of every sentence line → type key (cached per distinct address)
+    # ---- address of every sentence line → type key (read once per distinct address)
     sent_idx = np.flatnonzero(sc.ok | sc.cs_fail)
-    heads = [text[a:b] for a, b in zip(sc.sent[sent_idx].tolist(), sc.comma0[sent_idx].tolist())]
-    cache = {h: _address_key(h) for h in set(heads)}
-    keys = [cache[h] for h in heads]
-    bad_addr = np.fromiter((k is None for k in keys), dtype=bool, count=len(keys))
+    addr, heads = _addresses(sc, sent_idx)
+    keys = [_address_key(h) for h in heads]
+    type_names = list(dict.fromkeys(k[0] for k in keys if k is not None))
+    type_of = np.array([type_names.index(k[0]) if k is not None else -1 for k in keys] + [-1], dtype=np.int16)
+    talker_of = np.array([k[1] if k is not None else "" for k in keys] + [""], dtype="U2")
+    tcode = type_of[addr]
+    addr_of_line = np.full(total, len(heads), dtype=np.int64)
+    addr_of_line[sent_idx] = addr
+    bad_addr = tcode < 0
     unp.add(sent_idx[bad_addr], "bad sentence address (expected letters/digits such as GPGGA)")
 
     is_fail = sc.cs_fail[sent_idx] & ~bad_addr
-    checksum_failures: dict[str, int] = {}
-    for j in np.flatnonzero(is_fail).tolist():
-        k = keys[j][0]  # type: ignore[index]
-        checksum_failures[k] = checksum_failures.get(k, 0) + 1
+    n_fail = np.bincount(tcode[is_fail], minlength=len(type_names))
+    checksum_failures = {type_names[t]: int(n_fail[t]) for t in pd.unique(tcode[is_fail]).tolist()}
     fail_lines = sent_idx[is_fail] + 1
 
     # ---- logger timestamps before the accepted sentences
@@ -954,14 +1317,14 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     logger = np.full(total, _NAT_I8, dtype=np.int64)
     pre = sent_idx[good & (sc.sent[sent_idx] > sc.starts[sent_idx])]
     if pre.size:
-        pe = sc.sent[pre].copy()
+        pe, ps = sc.sent[pre], sc.starts[pre]
         sep = np.zeros(256, dtype=bool)
         sep[[9, 32, 44, 59]] = True  # tab, space, comma, semicolon
-        j = np.arange(pre.size)
+        j = np.flatnonzero((pe > ps) & sep[sc.arr[pe - 1]])
         while j.size:  # strip the separators before the '$'
-            j = j[(pe[j] > sc.starts[pre[j]]) & sep[sc.arr[pe[j] - 1]]]
             pe[j] -= 1
-        lt, lbad, naive = _logger_times(sc.arr, sc.starts[pre], pe)
+            j = j[(pe[j] > ps[j]) & sep[sc.arr[pe[j] - 1]]]
+        lt, lbad, naive = _logger_times(sc.u64, ps, pe)
         logger[pre] = lt
         unp.add(pre[lbad], "text before the sentence is not a logger timestamp (ISO 8601 or epoch seconds)")
         drop = np.zeros(total, dtype=bool)
@@ -971,25 +1334,24 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
             anomalies.add("logger time without zone", int(pre[~lbad][0]) + 1,
                           f"{naive} logger timestamps have no Z or offset: taken as UTC")
 
-    # ---- group by type, decode the types we read
-    groups: dict[str, list[int]] = {}
-    for j in np.flatnonzero(good).tolist():
-        groups.setdefault(keys[j][0], []).append(j)  # type: ignore[index]
+    # ---- group by type (in the order of their first line), decode the types we read
     counts: dict[str, int] = {}
     accepted = np.zeros(total, dtype=bool)
     talkers: dict[str, list[str]] = {}
     dec: dict[str, tuple[np.ndarray, dict]] = {}  # type → (0-based line indices, columns)
-    for key, js in groups.items():
-        li = sent_idx[np.asarray(js, dtype=np.int64)]
+    good_code = np.where(good, tcode, -1)
+    for t in pd.unique(tcode[good]).tolist():
+        key = type_names[t]
+        li = sent_idx[good_code == t]
         if key in _DECODERS:
-            li, cols = _decode(key, li, text, sc, unp)
+            li, cols = _decode(key, li, sc, unp)
             if li.size:
                 dec[key] = (li, cols)
         if li.size:
             accepted[li] = True
             counts[key] = int(li.size)
-            pos = np.searchsorted(sent_idx, li)
-            talkers[key] = sorted({keys[j][1] for j in pos.tolist()})  # type: ignore[index]
+            seen = np.flatnonzero(np.bincount(addr_of_line[li], minlength=len(heads)))
+            talkers[key] = sorted({str(talker_of[a]) for a in seen.tolist()})
 
     # ---- times of the timed sentences (line order across types)
     parts = [(k, *dec[k]) for k in TIMED_TYPES if k in dec]
@@ -1046,14 +1408,14 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
         t, src = _interp_untimed(li, ref_line, ref_t)
         has = lg != _NAT_I8
         t[has] = lg[has]
-        src[has] = "logger"
+        src[has] = 3
         if repair_clock is not None and ref_line.size:  # interpolated between two suspect timed sentences
             k = np.searchsorted(ref_line, li)
             before = suspect[ref_line[np.maximum(k - 1, 0)]]
             after = suspect[ref_line[np.minimum(k, ref_line.size - 1)]] | (k == ref_line.size)
             across = (k > 0) & before & after
             suspect[li[~has & across]] = True
-        return _ns(t), _ns(logger[li]), src
+        return _ns(t), _ns(logger[li]), _TIME_SOURCES[src]
 
     fixes, fix_sentences, fixes_merged = _merge_fixes(
         {k: (_ns(t_ns[np.searchsorted(t_li, dec[k][0])]), dec[k][0], dec[k][1]) for k in FIX_TYPES if k in dec},
@@ -1067,8 +1429,7 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     depths: dict[str, Depths] = {}
     for k in (k for k in DEPTH_TYPES if k in dec):
         li, c = dec[k]
-        pos = np.searchsorted(sent_idx, li).tolist()
-        talker = np.array([keys[j][1] for j in pos], dtype="U2")  # type: ignore[index]
+        talker = talker_of[addr_of_line[li]]
         depths[k] = Depths(*untimed(li), c["depth_m"], c["offset_m"], np.full(li.size, k, dtype="U3"), talker, li + 1)
     li = dec["HDT"][0] if "HDT" in dec else e_i
     headings = Headings(*untimed(li), dec["HDT"][1]["heading_deg"] if "HDT" in dec else e_f, li + 1)
@@ -1076,14 +1437,17 @@ def read_nmea(path, *, date=None, repair_clock=None) -> NmeaLog:
     vtg = Vtg(*untimed(li), dec["VTG"][1]["sog_ms"] if "VTG" in dec else e_f,
               dec["VTG"][1]["cog_deg"] if "VTG" in dec else e_f, li + 1)
 
-    unparseable, n_unp = unp.report(text, sc)
+    unparseable, n_unp = unp.report(sc)
     # Evidence of NMEA: a sentence with a checksum, or without one but with a talker+type or proprietary
     # address and fields. Stray '$' bytes in binary data make neither, so such a file is refused.
     plausible = np.zeros(total, dtype=bool)
-    plausible[sent_idx] = [len(h) == 6 or (len(h) > 2 and h[1] == "P") for h in heads]
+    head_len = sc.comma0[sent_idx] - sc.sent[sent_idx]
+    plausible[sent_idx] = (head_len == 6) | ((head_len > 2) & (sc.arr[np.minimum(sc.sent[sent_idx] + 1, len(data) - 1)]
+                                                               == ord("P")))
     plausible &= sc.n_fields >= 2
     if not ((accepted & (~sc.no_cs | plausible)) | (sc.cs_fail & plausible)).any():
-        sample = next((text[a:b][:60] for a, b in zip(sc.starts.tolist(), sc.ends.tolist()) if b > a), "")
+        sample = next((data[a:b].decode("latin-1")[:60] for a, b in zip(sc.starts.tolist(), sc.ends.tolist())
+                       if b > a), "")
         controls = int(np.count_nonzero((sc.arr < 32) & ~_WS[sc.arr] & (sc.arr != 10)))
         binary = " (it looks binary)" if controls > len(data) // 100 else ""
         raise InputFormatError(
