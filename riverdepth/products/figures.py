@@ -48,6 +48,9 @@ def grid_figures(paths: dict, fig_dir: Path, grid, grid_layers, profiles, soundi
     the bed map only)."""
     conv, crs_name = map_context(centreline, crs, x=soundings["x"].to_numpy(float), y=soundings["y"].to_numpy(float))
     f = fig_dir
+    # only the columns drawn: a row selection of all ~40 columns of a million soundings costs ~0.5 s
+    soundings = soundings[[c for c in ("x", "y", "accepted", "depth_cd_m", "chainage_m", "offset_m", "pass")
+                           if c in soundings]]
     acc = soundings[soundings["accepted"].to_numpy().astype(bool)]
     if centreline is None:
         run_figure(paths, f, "bed_map", plots.plot_bed_map, grid, fig_dir / FIGURES["bed_map"], soundings=acc,

@@ -43,11 +43,90 @@ def _pyplot():
     return plt
 
 
+def _tight(fig, **kw) -> None:
+    """``fig.tight_layout`` at the dpi the figure is saved at, so that the drawing reuses the text extents the
+    layout measured (matplotlib caches them per renderer and dpi)."""
+    fig.set_dpi(_DPI)
+    fig.tight_layout(**kw)
+
+
 def _save(fig, path) -> None:
+    """Draw ``fig`` once with Agg at ``_DPI`` and write it as PNG (atomically), then close it.
+
+    Not ``savefig``: after a ``tight_layout`` it draws the figure twice (a layout pass, then the drawing); a
+    figure with a live layout engine (constrained) still gets that pass. zlib level 1 writes in about 2/3 of
+    the time of the default level 6, files ~10 % larger; pixels are the same.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg  # matplotlib on first drawing (module docstring)
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine  # matplotlib on first drawing (module docstring)
+    from PIL import Image, PngImagePlugin
+
     plt = _pyplot()
+    fig.set_dpi(_DPI)
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    engine = fig.get_layout_engine()
+    if engine is not None and not isinstance(engine, PlaceHolderLayoutEngine):
+        fig.draw_without_rendering()  # as savefig: the layout engine converges over two passes
+    canvas.draw()
+    w, h = canvas.get_width_height()
+    img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    info = PngImagePlugin.PngInfo()
+    info.add_text("Software", f"Matplotlib version{_mpl_version()}, https://matplotlib.org/")
     with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=_DPI, format="png")
+        img.save(tmp, format="png", compress_level=1, dpi=(_DPI, _DPI), pnginfo=info)
     plt.close(fig)
+
+
+def _mpl_version() -> str:
+    import matplotlib  # matplotlib on first drawing (module docstring)
+
+    return matplotlib.__version__
+
+
+def _thin(x, y, groups=None, *, cells: tuple[int, int]) -> np.ndarray:
+    """Indices (ascending) of the first point of each group in each cell of a ``cells`` (across × up) lattice
+    over the finite points' range; the others dropped. A deterministic decimation of a dense point cloud to
+    what the pixels can show: with a lattice as fine as the figure's pixels (``_lattice``), dots 1–2 px wide
+    cover the same pixels as all of them would, but the drawing no longer grows with the count."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.flatnonzero(np.isfinite(x) & np.isfinite(y))
+    nx, ny = int(cells[0]), int(cells[1])
+    if ok.size <= nx:  # fewer points than a row of pixels: nothing to gain
+        return ok
+
+    def cell(v, n):
+        lo, span = v.min(), np.ptp(v)
+        return np.minimum(((v - lo) * (n / span if span > 0 else 0.0)).astype(np.int64), n - 1)
+
+    key = cell(x[ok], nx) * ny + cell(y[ok], ny)
+    if groups is not None:
+        key += np.unique(np.asarray(groups)[ok], return_inverse=True)[1].astype(np.int64) * (nx * ny)
+    first = np.unique(key, return_index=True)[1]
+    return ok[np.sort(first)]
+
+
+def _m4(x, ys, bins: int) -> np.ndarray:
+    """Indices (ascending) of the first, last, lowest and highest point of each ``y`` of ``ys`` in each of ``bins``
+    equal bins of the sorted ``x``: a line or band through these covers the same pixels as through all points
+    when the bins are no wider than a pixel (M4 decimation), but its drawing no longer grows with the count."""
+    x = np.asarray(x, float)
+    if x.size <= 4 * bins:
+        return np.arange(x.size)
+    span = x[-1] - x[0]
+    b = np.minimum(((x - x[0]) * (bins / span if span > 0 else 0.0)).astype(np.int64), bins - 1)
+    start = np.flatnonzero(np.r_[True, b[1:] != b[:-1]])
+    keep = [start, np.r_[start[1:] - 1, x.size - 1]]
+    for y in ys:
+        order = np.lexsort((np.asarray(y, float), b))  # by bin, then value: NaN last
+        first = np.searchsorted(b[order], b[start])
+        keep += [order[first], order[np.r_[first[1:] - 1, x.size - 1]]]
+    return np.unique(np.concatenate(keep))
+
+
+def _lattice(fig) -> tuple[int, int]:
+    """The figure's size in pixels at ``_DPI``: a lattice for :func:`_thin` no coarser than any axes' pixels."""
+    w, h = fig.get_size_inches()
+    return int(w * _DPI), int(h * _DPI)
 
 
 def _pass_colour(i: int) -> str:
@@ -216,7 +295,7 @@ def _fit_map(fig, ax, x, y, frac: float = 0.04) -> None:
     """Lay the figure out and fit the map's limits to the axes' final shape, twice (the new limits change
     the tick labels, which change the layout): an equal-aspect map then fills its axes, no side blank."""
     for _ in range(2):
-        fig.tight_layout()
+        _tight(fig)
         _pad_limits(ax, x, y, frac)
 
 
@@ -294,7 +373,7 @@ def plot_profile(profile, gauges, path, *, title: str = "", cd_profile=None, alo
         ax2.set_title("Chart datum from the GNSS water surface minus the modelled tide", fontsize=10)
     axes[-1, 0].set_xlabel("distance along the survey line from its start (km)" if along_lines
                            else "chainage from the mouth (km)")
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -338,7 +417,7 @@ def plot_cd_height(cd_profile, path, *, gauges=(), title: str = "") -> None:
                     textcoords="offset points", fontsize=8, color="0.3", va="top", rotation=90)
     ax2.set_xlabel("chainage from the mouth (km)")
     ax.legend(fontsize=8, loc="lower right", title="median per bin, min–max shaded", title_fontsize=7)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -478,7 +557,6 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
                  fontproperties={"size": 8})
     _km_axes(ax, crs_name)
     _pad_limits(ax, x, y)
-    fig.canvas.draw()
     _scale_bar(ax)
     _north_arrow(ax, convergence_deg)
     ax.set_title(title or "Velocity over ground along the track", fontsize=11)
@@ -504,13 +582,12 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
         az.set_xlabel("easting (m)")
         az.set_ylabel("northing (m)")
         _pad_limits(az, x[sel], y[sel], 0.12)
-        fig.canvas.draw()
         _scale_bar(az)
         _north_arrow(az, None, loc=(0.93, 0.78))
         tt = t[sel]
         az.set_title(f"{label}: {str(tt[0])[11:16]}–{str(tt[-1])[11:16]} UTC, vectors every 10 s", fontsize=9,
                      pad=18)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -667,7 +744,7 @@ def plot_bed_strip(grid, path, *, rows: int | None = None, title: str = "") -> N
     sm = mcm.ScalarMappable(norm=norm, cmap=cmap)
     fig.suptitle(title or f"Bed surface in channel coordinates ({cell:g} m cells; faded: interpolated between "
                  "passes)", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 0.92, 1))
+    _tight(fig, rect=(0, 0, 0.92, 1))
     cax = fig.add_axes((0.93, 0.12, 0.012, 0.76))
     cb = fig.colorbar(sm, cax=cax, extend="both", ticks=DEPTH_BOUNDS[1:-1])
     cb.set_label("depth below chart datum (m); below 0: dries", fontsize=8)
@@ -729,7 +806,7 @@ def plot_speed_heading(epochs, path, *, stop_speed: float = 0.5, max_gap_s: floa
     a2.grid(alpha=0.3)
     _time_axis(a2, _day_label(e.time))
     fig.suptitle(title or "Speed over ground and heading", fontsize=11)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -738,7 +815,9 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
     lifted by the chart-datum height at the boat's chainage (the passes' mean CD-height profile, or the
     day's median without one). Below: the residual GNSS − (tide + CD height) per pass."""
     plt = _pyplot()
-    s = soundings[np.isfinite(soundings.water_surface_m) & np.isfinite(soundings.tide_m)].sort_values("time")
+    s = soundings[[c for c in ("time", "water_surface_m", "tide_m", "tide_uncertainty_m", "chainage_m", "pass")
+                   if c in soundings]]  # only the columns drawn: a row selection of all of them costs more
+    s = s[np.isfinite(s.water_surface_m) & np.isfinite(s.tide_m)].sort_values("time")
     s = s.iloc[::5]  # 1 Hz is plenty
     if not len(s):
         _plot_tide_only(soundings, path, title=title)
@@ -755,16 +834,21 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
     model = tide + cd
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(13, 7), sharex=True, gridspec_kw={"height_ratios": [1.7, 1]})
     passes = s["pass"].to_numpy()
-    a1.plot(t, model, color="k", lw=1.0, label=f"modelled tide at the boat + {how}")
-    if "tide_uncertainty_m" in s and np.isfinite(s.tide_uncertainty_m).any():
-        u = s.tide_uncertainty_m.to_numpy(float)
-        a1.fill_between(t, model - u, model + u, color="k", alpha=0.12, lw=0, label="tide ±1σ")
+    sec = seconds_since(t, t[0])
+    u = s.tide_uncertainty_m.to_numpy(float) if "tide_uncertainty_m" in s else np.full(len(s), np.nan)
+    k = _m4(sec, (model, model - u, model + u), _lattice(fig)[0])  # the pixels' worth of the curve and band
+    a1.plot(t[k], model[k], color="k", lw=1.0, label=f"modelled tide at the boat + {how}")
+    if np.isfinite(u).any():
+        a1.fill_between(t[k], (model - u)[k], (model + u)[k], color="k", alpha=0.12, lw=0, label="tide ±1σ")
     a2.axhspan(-0.05, 0.05, color="0.88", lw=0, label="±0.05 m")
+    resid = surface - model
+    on1 = _thin(sec, surface, passes, cells=_lattice(fig))  # the dots the pixels can show (a million pings)
+    on2 = _thin(sec, resid, passes, cells=_lattice(fig))
     for p in np.unique(passes):
-        sel = passes == p
         name = f"pass {p}" if p > 0 else "not on a pass"
-        a1.plot(t[sel], surface[sel], ".", ms=1.2, color=_pass_colour(p), label=f"GNSS water surface, {name}")
-        a2.plot(t[sel], (surface - model)[sel], ".", ms=1.2, color=_pass_colour(p), label=name)
+        k1, k2 = on1[passes[on1] == p], on2[passes[on2] == p]
+        a1.plot(t[k1], surface[k1], ".", ms=1.2, color=_pass_colour(p), label=f"GNSS water surface, {name}")
+        a2.plot(t[k2], resid[k2], ".", ms=1.2, color=_pass_colour(p), label=name)
     for ax in (a1, a2):
         _gnss_gaps(ax, t, max(max_gap_s, 5.0), label=ax is a1)
         ax.grid(alpha=0.3)
@@ -777,7 +861,7 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
             transform=a2.transAxes, fontsize=7.5, color="0.3")
     _time_axis(a2, _day_label(s.time))
     a1.set_title(title or "Water surface from GNSS against the modelled tide at the boat", fontsize=11)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -805,7 +889,7 @@ def _plot_tide_only(soundings, path, *, title: str = "") -> None:
     ax.legend(fontsize=8, loc="upper left", framealpha=0.9)
     _time_axis(ax, _day_label(s.time))
     ax.set_title(title or "Tide at the boat", fontsize=11)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -851,7 +935,7 @@ def plot_gauge_tides(tide, gauges, path, *, start, end, approach=None, title: st
     fig.suptitle((title or "Tide at the gauges and the boat's closest approach per pass")
                  + "\n◆ and vertical lines: closest approach of each pass (dotted: only at the end of the pass)",
                  fontsize=10)
-    fig.tight_layout()
+    _tight(fig)
     _save(fig, path)
 
 
@@ -901,7 +985,7 @@ def plot_cross_sections(profiles, path, *, soundings=None, title: str = "") -> N
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
     fig.suptitle(title or "Cross-sections, looking downstream", fontsize=11)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    _tight(fig, rect=(0, 0.05, 1, 1))
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8, markerscale=2,
                frameon=False)
     _save(fig, path)
