@@ -116,6 +116,8 @@ class Variogram:
 
     def __call__(self, h):
         h = np.asarray(h, float)
+        if self.exponent == 1.5:  # h·√h: several times faster than the general power, equal to round-off
+            return self.nugget + self.slope * (h * np.sqrt(h))
         return self.nugget + self.slope * h ** self.exponent
 
 
@@ -263,13 +265,18 @@ def _nearest_sorted(sorted_values: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def krige(points, values, groups, query, variogram: Variogram, *, neighbours: int = 8, max_neighbours: int = 24,
-          radius: float = np.inf, chunk: int = 20000):
+          radius: float = np.inf, chunk: int = 1024, workers: int = -1):
     """Ordinary kriging of ``values`` (N, k) at points ``points`` (N, 2) to ``query`` (M, 2).
 
     Neighbours: the ``neighbours`` nearest points of each group (pass), at most ``max_neighbours`` in all,
     none farther than ``radius``. Returns ``(estimate (M, k), variance (M,), weights (M, K), index (M, K))``;
-    a query with no neighbour within ``radius`` gets NaN. Coordinates are whatever metric the variogram
-    expects (scaled channel coordinates, or plain x, y for isotropic kriging).
+    a query with no neighbour within ``radius`` gets NaN; a neighbour beyond it weighs 0 and its value is not
+    read (in ``index`` it may be any point of its group). Coordinates are whatever metric the variogram
+    expects (scaled channel coordinates, or plain x, y for isotropic kriging). ``workers``: threads of the
+    neighbour search (cKDTree; -1 all cores).
+
+    Cost: per query the K × K system, built from the K(K-1)/2 neighbour pairs (γ is symmetric) in chunks of
+    ``chunk`` queries that stay in the CPU cache, and solved batched (LAPACK per system).
     """
     points = np.asarray(points, float)
     query = np.asarray(query, float)
@@ -279,10 +286,11 @@ def krige(points, values, groups, query, variogram: Variogram, *, neighbours: in
     groups = np.asarray(groups)
     m = query.shape[0]
     idx_parts, dist_parts = [], []
+    bound = radius * (1 + 1e-9) if np.isfinite(radius) else np.inf  # prunes the search: beyond it, unused
     for grp in np.unique(groups):
         sel = np.flatnonzero(groups == grp)
         k = min(int(neighbours), sel.size)
-        d, i = cKDTree(points[sel]).query(query, k=k)
+        d, i = cKDTree(points[sel]).query(query, k=k, distance_upper_bound=bound, workers=workers)
         d, i = d.reshape(m, k), i.reshape(m, k)
         idx_parts.append(sel[np.minimum(i, sel.size - 1)])
         dist_parts.append(d)
@@ -297,16 +305,19 @@ def krige(points, values, groups, query, variogram: Variogram, *, neighbours: in
     est = np.full((m, values.shape[1]), np.nan)
     var = np.full(m, np.nan)
     weights = np.zeros((m, kk))
+    iu, ju = np.triu_indices(kk, 1)
+    diag = np.arange(kk)
     for a in range(0, m, chunk):
         b = min(a + chunk, m)
         ii, uu = idx[a:b], use[a:b]
         has = uu.any(axis=1)
         px, py = points[ii, 0], points[ii, 1]                 # (c, K)
-        dx = px[:, :, None] - px[:, None, :]
-        dy = py[:, :, None] - py[:, None, :]
+        dx, dy = px[:, iu] - px[:, ju], py[:, iu] - py[:, ju]
+        g = variogram(np.sqrt(dx * dx + dy * dy))             # (c, K(K-1)/2)
         A = np.empty((b - a, kk + 1, kk + 1))
-        A[:, :kk, :kk] = variogram(np.sqrt(dx * dx + dy * dy))
-        A[:, np.arange(kk), np.arange(kk)] = 0.0
+        A[:, iu, ju] = g
+        A[:, ju, iu] = g
+        A[:, diag, diag] = 0.0
         A[:, :kk, kk] = A[:, kk, :kk] = 1.0
         A[:, kk, kk] = 0.0
         rhs = np.ones((b - a, kk + 1))
@@ -323,7 +334,7 @@ def krige(points, values, groups, query, variogram: Variogram, *, neighbours: in
         sol = np.linalg.solve(A, rhs[..., None])[..., 0]
         w = sol[:, :kk]
         weights[a:b] = w
-        est[a:b] = np.einsum("ck,ckv->cv", w, values[ii])
+        est[a:b] = np.einsum("ck,ckv->cv", w, np.where(uu[..., None], values[ii], 0.0))
         var[a:b] = np.maximum((sol * rhs).sum(1), 0.0)
         est[a:b][~has] = np.nan
         var[a:b][~has] = np.nan
