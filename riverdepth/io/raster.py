@@ -24,8 +24,9 @@ def write_geotiff(path, bands: dict[str, np.ndarray], *, transform, crs, descrip
 
     Bands keep the order of ``bands``; each gets its name as description (or ``descriptions[name]``), its
     unit, and min/max/mean/std statistics. Tiles of ``blocksize`` px, DEFLATE with the floating-point
-    predictor, internal overviews (averaged) down to about one tile. ``qml``: QGIS style text written next to
-    the raster as ``<stem>.qml``, which QGIS loads as the layer's default style.
+    predictor, internal overviews (averaged) down to about one tile; tiles without data are left out (sparse).
+    ``qml``: QGIS style text written next to the raster as ``<stem>.qml``, which QGIS loads as the layer's
+    default style.
     """
     names = list(bands)
     arrays = [np.asarray(bands[k], dtype=np.float32) for k in names]
@@ -36,7 +37,10 @@ def write_geotiff(path, bands: dict[str, np.ndarray], *, transform, crs, descrip
     rows, cols = shape
     profile = {"driver": "GTiff", "width": cols, "height": rows, "count": len(names), "dtype": "float32",
                "crs": crs, "transform": transform, "nodata": NODATA, "compress": "deflate", "predictor": 3,
-               "zlevel": 4, "interleave": "band", "BIGTIFF": "IF_SAFER", "num_threads": "all_cpus"}
+               "zlevel": 4, "interleave": "band", "BIGTIFF": "IF_SAFER", "num_threads": "all_cpus",
+               # tiles all nodata are not written (read back as nodata): a bed surface's bounding box is mostly
+               # empty, and its write about halves
+               "SPARSE_OK": True}
     profile.update(tiled=True, blockxsize=blocksize, blockysize=blocksize)  # tiles may overhang a small raster
     with atomic_path(path, suffix=".tif") as tmp:
         with rasterio.open(tmp, "w", **profile) as dst:
