@@ -43,23 +43,14 @@ def _pyplot():
     return plt
 
 
-def _tight(fig, **kw) -> None:
-    """``fig.tight_layout`` at the dpi the figure is saved at, so that the drawing reuses the text extents the
-    layout measured (matplotlib caches them per renderer and dpi)."""
-    fig.set_dpi(_DPI)
-    fig.tight_layout(**kw)
-
-
 def _save(fig, path) -> None:
-    """Draw ``fig`` once with Agg at ``_DPI`` and write it as PNG (atomically), then close it.
+    """Draw ``fig`` once with Agg at ``_DPI``, write it as PNG (atomically, :func:`_png`), then close it.
 
     Not ``savefig``: after a ``tight_layout`` it draws the figure twice (a layout pass, then the drawing); a
-    figure with a live layout engine (constrained) still gets that pass. zlib level 1 writes in about 2/3 of
-    the time of the default level 6, files ~10 % larger; pixels are the same.
+    figure with a live layout engine (constrained) still gets that pass.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg  # matplotlib on first drawing (module docstring)
     from matplotlib.layout_engine import PlaceHolderLayoutEngine  # matplotlib on first drawing (module docstring)
-    from PIL import Image, PngImagePlugin
 
     plt = _pyplot()
     fig.set_dpi(_DPI)
@@ -68,13 +59,34 @@ def _save(fig, path) -> None:
     if engine is not None and not isinstance(engine, PlaceHolderLayoutEngine):
         fig.draw_without_rendering()  # as savefig: the layout engine converges over two passes
     canvas.draw()
-    w, h = canvas.get_width_height()
-    img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-    info = PngImagePlugin.PngInfo()
-    info.add_text("Software", f"Matplotlib version{_mpl_version()}, https://matplotlib.org/")
+    data = _png(np.asarray(canvas.buffer_rgba()), _DPI)
     with atomic_path(path, suffix=".png") as tmp:
-        img.save(tmp, format="png", compress_level=1, dpi=(_DPI, _DPI), pnginfo=info)
+        Path(tmp).write_bytes(data)
     plt.close(fig)
+
+
+def _png(rgba: np.ndarray, dpi: float) -> bytes:
+    """PNG bytes of an (h, w, 4) uint8 image: every row with the "Up" filter (one numpy subtraction) and zlib
+    level 3. Lossless like matplotlib's PNG (through Pillow, whose per-row adaptive filter choice takes ~5× as
+    long: 0.1 s for a 1700 × 1300 figure), and about as small; with its dpi (pHYs) and Software note."""
+    import struct
+    import zlib
+
+    h, w, c = rgba.shape
+    flat = np.ascontiguousarray(rgba, dtype=np.uint8).reshape(h, w * c)
+    raw = np.empty((h, 1 + w * c), np.uint8)
+    raw[:, 0] = 2  # filter type Up: each byte minus the one above (mod 256)
+    raw[0, 1:] = flat[0]
+    np.subtract(flat[1:], flat[:-1], out=raw[1:, 1:])
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    ppm = int(dpi / 0.0254 + 0.5)
+    return b"".join([b"\x89PNG\r\n\x1a\n", chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)),
+                     chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1)),
+                     chunk(b"tEXt", b"Software\x00" + f"Matplotlib version{_mpl_version()}, riverdepth".encode()),
+                     chunk(b"IDAT", zlib.compress(raw.tobytes(), 3)), chunk(b"IEND", b"")])
 
 
 def _mpl_version() -> str:
@@ -295,7 +307,7 @@ def _fit_map(fig, ax, x, y, frac: float = 0.04) -> None:
     """Lay the figure out and fit the map's limits to the axes' final shape, twice (the new limits change
     the tick labels, which change the layout): an equal-aspect map then fills its axes, no side blank."""
     for _ in range(2):
-        _tight(fig)
+        fig.tight_layout()
         _pad_limits(ax, x, y, frac)
 
 
@@ -373,7 +385,7 @@ def plot_profile(profile, gauges, path, *, title: str = "", cd_profile=None, alo
         ax2.set_title("Chart datum from the GNSS water surface minus the modelled tide", fontsize=10)
     axes[-1, 0].set_xlabel("distance along the survey line from its start (km)" if along_lines
                            else "chainage from the mouth (km)")
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -417,7 +429,7 @@ def plot_cd_height(cd_profile, path, *, gauges=(), title: str = "") -> None:
                     textcoords="offset points", fontsize=8, color="0.3", va="top", rotation=90)
     ax2.set_xlabel("chainage from the mouth (km)")
     ax.legend(fontsize=8, loc="lower right", title="median per bin, min–max shaded", title_fontsize=7)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -587,7 +599,7 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
         tt = t[sel]
         az.set_title(f"{label}: {str(tt[0])[11:16]}–{str(tt[-1])[11:16]} UTC, vectors every 10 s", fontsize=9,
                      pad=18)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -744,7 +756,7 @@ def plot_bed_strip(grid, path, *, rows: int | None = None, title: str = "") -> N
     sm = mcm.ScalarMappable(norm=norm, cmap=cmap)
     fig.suptitle(title or f"Bed surface in channel coordinates ({cell:g} m cells; faded: interpolated between "
                  "passes)", fontsize=11)
-    _tight(fig, rect=(0, 0, 0.92, 1))
+    fig.tight_layout(rect=(0, 0, 0.92, 1))
     cax = fig.add_axes((0.93, 0.12, 0.012, 0.76))
     cb = fig.colorbar(sm, cax=cax, extend="both", ticks=DEPTH_BOUNDS[1:-1])
     cb.set_label("depth below chart datum (m); below 0: dries", fontsize=8)
@@ -806,7 +818,7 @@ def plot_speed_heading(epochs, path, *, stop_speed: float = 0.5, max_gap_s: floa
     a2.grid(alpha=0.3)
     _time_axis(a2, _day_label(e.time))
     fig.suptitle(title or "Speed over ground and heading", fontsize=11)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -861,7 +873,7 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
             transform=a2.transAxes, fontsize=7.5, color="0.3")
     _time_axis(a2, _day_label(s.time))
     a1.set_title(title or "Water surface from GNSS against the modelled tide at the boat", fontsize=11)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -889,7 +901,7 @@ def _plot_tide_only(soundings, path, *, title: str = "") -> None:
     ax.legend(fontsize=8, loc="upper left", framealpha=0.9)
     _time_axis(ax, _day_label(s.time))
     ax.set_title(title or "Tide at the boat", fontsize=11)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -935,7 +947,7 @@ def plot_gauge_tides(tide, gauges, path, *, start, end, approach=None, title: st
     fig.suptitle((title or "Tide at the gauges and the boat's closest approach per pass")
                  + "\n◆ and vertical lines: closest approach of each pass (dotted: only at the end of the pass)",
                  fontsize=10)
-    _tight(fig)
+    fig.tight_layout()
     _save(fig, path)
 
 
@@ -985,7 +997,7 @@ def plot_cross_sections(profiles, path, *, soundings=None, title: str = "") -> N
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
     fig.suptitle(title or "Cross-sections, looking downstream", fontsize=11)
-    _tight(fig, rect=(0, 0.05, 1, 1))
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8, markerscale=2,
                frameon=False)
     _save(fig, path)
