@@ -443,6 +443,32 @@ def _runs(mask) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in edges.reshape(-1, 2)]
 
 
+def _time_coloured_track(x, y, tnum, drawn, *, cmap, **kw):
+    """LineCollection of the track ``x``, ``y``: segment i (epoch i → i + 1, where ``drawn[i]``) coloured by
+    ``tnum[i]`` on ``cmap``. The colour map has ``N`` colours, so each run of consecutive segments that fall
+    on one colour is drawn as one polyline: the picture of one path per epoch (the colours, the colour bar's
+    range), from a few hundred paths instead of tens of thousands."""
+    import matplotlib  # matplotlib on first drawing (module docstring)
+    from matplotlib.collections import LineCollection  # matplotlib on first drawing (module docstring)
+    from matplotlib.colors import Normalize  # matplotlib on first drawing (module docstring)
+
+    cmap = matplotlib.colormaps[cmap] if isinstance(cmap, str) else cmap
+    seg = np.flatnonzero(drawn)
+    tseg = np.asarray(tnum, float)[seg]
+    if not seg.size:
+        lc = LineCollection([], cmap=cmap, **kw)
+        lc.set_array(tseg)
+        return lc
+    norm = Normalize(tseg.min(), tseg.max())
+    level = np.minimum((np.asarray(norm(tseg)) * cmap.N).astype(int), cmap.N - 1)  # as Colormap.__call__
+    start = np.flatnonzero(np.r_[True, (np.diff(seg) != 1) | (np.diff(level) != 0)])
+    stop = np.r_[start[1:], seg.size]
+    lines = [np.column_stack([x[seg[a]:seg[b - 1] + 2], y[seg[a]:seg[b - 1] + 2]]) for a, b in zip(start, stop)]
+    lc = LineCollection(lines, cmap=cmap, norm=norm, **kw)
+    lc.set_array(tseg[start])
+    return lc
+
+
 def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=None, landmarks=None,
                      convergence_deg=None, crs_name: str = "", title: str = "", stop_speed: float | None = 0.5) -> None:
     """Track chart at true scale: the boat's track coloured by time over the centreline, km posts, gauges
@@ -450,7 +476,6 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     grid-north arrow."""
     plt = _pyplot()
     import matplotlib.dates as mdates  # matplotlib on first drawing (module docstring)
-    from matplotlib.collections import LineCollection  # matplotlib on first drawing (module docstring)
 
     e = epochs[np.isfinite(epochs.x) & np.isfinite(epochs.y)]
     t = _utc(e.time)
@@ -458,12 +483,10 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     x, y = e.x.to_numpy(), e.y.to_numpy()
     sec = seconds_since(t, t[0])
     gap = np.r_[False, np.diff(sec) > 10]  # do not draw across outages
-    seg = np.stack([np.column_stack([x[:-1], y[:-1]]), np.column_stack([x[1:], y[1:]])], axis=1)[~gap[1:]]
     ref_x = np.r_[x, centreline.x if centreline is not None else []]
     ref_y = np.r_[y, centreline.y if centreline is not None else []]
     fig, ax = plt.subplots(figsize=_map_figsize(ref_x, ref_y))
-    lc = LineCollection(seg, cmap="plasma", linewidths=1.6, zorder=4)
-    lc.set_array(tnum[:-1][~gap[1:]])
+    lc = _time_coloured_track(x, y, tnum, ~gap[1:], cmap="plasma", linewidths=1.6, zorder=4)
     ax.add_collection(lc)
     _draw_reference(ax, centreline, stations, gauges, landmarks)
     npass = max(int(e["pass"].max()), 1)
