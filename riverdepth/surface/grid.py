@@ -672,9 +672,10 @@ def cross_section_lines(grid: BedGrid, centreline, chainages, *, step: float | N
     """
     step = float(step or grid.params.cell_m / 2)
     rows, profs = [], []
-    s_all, n_all = grid.chainage_m, grid.offset_m
+    on = np.isfinite(grid.chainage_m)  # the gridded cells, once (not the whole raster per section)
+    s_all, n_all = grid.chainage_m[on], grid.offset_m[on]
     for ch in chainages:
-        near = np.isfinite(s_all) & (np.abs(s_all - ch) <= grid.params.cell_m)
+        near = np.abs(s_all - ch) <= grid.params.cell_m
         if not near.any():
             continue
         n_lo, n_hi = float(np.nanmin(n_all[near])), float(np.nanmax(n_all[near]))

@@ -93,8 +93,9 @@ def test_map_helpers():
 
 
 def test_track_chart_draws_the_track_and_references(day, tmp_path, drawn_figures):
-    """Track chart: the track is one coloured segment per epoch step (coloured by time), over the centreline, the
-    5-km posts and the gauge; each pass is labelled and the 5-min stop is marked at its mean position."""
+    """Track chart: the track coloured by time, each epoch step in the colour of its time (drawn as one polyline
+    per run of steps on one colour of the map), over the centreline, the 5-km posts and the gauge; each pass is
+    labelled and the 5-min stop is marked at its mean position."""
     import matplotlib.dates as mdates
 
     epochs, cl = day
@@ -107,11 +108,15 @@ def test_track_chart_draws_the_track_and_references(day, tmp_path, drawn_figures
     ax = fig.axes[0]
     xy = epochs[["x", "y"]].to_numpy()
     (lc,) = [c for c in ax.collections if type(c).__name__ == "LineCollection"]
-    seg = np.asarray(lc.get_segments())
-    assert seg.shape == (len(epochs) - 1, 2, 2)
-    np.testing.assert_allclose(seg[:, 0], xy[:-1])
-    np.testing.assert_allclose(seg[:, 1], xy[1:])
-    np.testing.assert_allclose(lc.get_array(), mdates.date2num(epochs.time.to_numpy()[:-1]))
+    runs = lc.get_segments()
+    assert 1 < len(runs) <= lc.cmap.N
+    # the runs go through every epoch in order, one after the other (no gap > 10 s in this day)
+    np.testing.assert_allclose(np.concatenate([runs[0]] + [r[1:] for r in runs[1:]]), xy)
+    # each step in the colour of its time, on the colour bar's range of the steps' times
+    t_step = mdates.date2num(epochs.time.to_numpy()[:-1])
+    assert (lc.norm.vmin, lc.norm.vmax) == (t_step.min(), t_step.max())
+    run_of_step = np.repeat(np.arange(len(runs)), [len(r) - 1 for r in runs])
+    np.testing.assert_array_equal(lc.cmap(lc.norm(lc.get_array()))[run_of_step], lc.cmap(lc.norm(t_step)))
     (centre,) = lines(ax, linestyle="--")
     np.testing.assert_allclose(centre.get_xydata(), np.column_stack([cl.x, cl.y]))
     (posts,) = lines(ax, marker="s")
