@@ -44,7 +44,9 @@ def _mem_total() -> int:
 
 def test_estimate_covers_what_gridding_takes(short_products, monkeypatch):
     """Gridding the short day at 3 m cells: the traced peak of grid_soundings (numpy's allocations) stays under the
-    estimate, which is not more than 2× it (1.35× measured; it also covers the products made from the raster)."""
+    estimate, which is not more than 2.5× it (2.2× measured; it also covers the products made from the raster,
+    which now dominate: since the kriging works in cache-sized chunks grid_soundings' own peak is 189 MB, not
+    ~300, while the peak RSS of `riverdepth grid --cell 5` on the 200k bench day went only from 2.80 to 2.71 GB)."""
     frames = []
     real = grid_module.grid_frame
     monkeypatch.setattr(grid_module, "grid_frame", lambda *a, **k: frames.append(real(*a, **k)) or frames[-1])
@@ -60,4 +62,4 @@ def test_estimate_covers_what_gridding_takes(short_products, monkeypatch):
     estimate = grid_bytes(f.rows * f.cols, f.envelope_cells)
     print(f"short day at 3 m: {f.rows} x {f.cols} cells, traced peak {peak / 1e6:.0f} MB, estimate "
           f"{estimate / 1e6:.0f} MB")
-    assert peak < estimate < 2 * peak, (peak / 1e6, estimate / 1e6)
+    assert peak < estimate < 2.5 * peak, (peak / 1e6, estimate / 1e6)
