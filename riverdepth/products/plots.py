@@ -44,10 +44,101 @@ def _pyplot():
 
 
 def _save(fig, path) -> None:
+    """Draw ``fig`` once with Agg at ``_DPI``, write it as PNG (atomically, :func:`_png`), then close it.
+
+    Not ``savefig``: after a ``tight_layout`` it draws the figure twice (a layout pass, then the drawing); a
+    figure with a live layout engine (constrained) still gets that pass.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg  # matplotlib on first drawing (module docstring)
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine  # matplotlib on first drawing (module docstring)
+
     plt = _pyplot()
+    fig.set_dpi(_DPI)
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    engine = fig.get_layout_engine()
+    if engine is not None and not isinstance(engine, PlaceHolderLayoutEngine):
+        fig.draw_without_rendering()  # as savefig: the layout engine converges over two passes
+    canvas.draw()
+    data = _png(np.asarray(canvas.buffer_rgba()), _DPI)
     with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=_DPI, format="png")
+        Path(tmp).write_bytes(data)
     plt.close(fig)
+
+
+def _png(rgba: np.ndarray, dpi: float) -> bytes:
+    """PNG bytes of an (h, w, 4) uint8 image: every row with the "Up" filter (one numpy subtraction) and zlib
+    level 3. Lossless like matplotlib's PNG (through Pillow, whose per-row adaptive filter choice takes ~5× as
+    long: 0.1 s for a 1700 × 1300 figure), and about as small; with its dpi (pHYs) and Software note."""
+    import struct
+    import zlib
+
+    h, w, c = rgba.shape
+    flat = np.ascontiguousarray(rgba, dtype=np.uint8).reshape(h, w * c)
+    raw = np.empty((h, 1 + w * c), np.uint8)
+    raw[:, 0] = 2  # filter type Up: each byte minus the one above (mod 256)
+    raw[0, 1:] = flat[0]
+    np.subtract(flat[1:], flat[:-1], out=raw[1:, 1:])
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    ppm = int(dpi / 0.0254 + 0.5)
+    return b"".join([b"\x89PNG\r\n\x1a\n", chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)),
+                     chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1)),
+                     chunk(b"tEXt", b"Software\x00" + f"Matplotlib version{_mpl_version()}, riverdepth".encode()),
+                     chunk(b"IDAT", zlib.compress(raw.tobytes(), 3)), chunk(b"IEND", b"")])
+
+
+def _mpl_version() -> str:
+    import matplotlib  # matplotlib on first drawing (module docstring)
+
+    return matplotlib.__version__
+
+
+def _thin(x, y, groups=None, *, cells: tuple[int, int]) -> np.ndarray:
+    """Indices (ascending) of the first point of each group in each cell of a ``cells`` (across × up) lattice
+    over the finite points' range; the others dropped. A deterministic decimation of a dense point cloud to
+    what the pixels can show: with a lattice as fine as the figure's pixels (``_lattice``), dots 1–2 px wide
+    cover the same pixels as all of them would, but the drawing no longer grows with the count."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.flatnonzero(np.isfinite(x) & np.isfinite(y))
+    nx, ny = int(cells[0]), int(cells[1])
+    if ok.size <= nx:  # fewer points than a row of pixels: nothing to gain
+        return ok
+
+    def cell(v, n):
+        lo, span = v.min(), np.ptp(v)
+        return np.minimum(((v - lo) * (n / span if span > 0 else 0.0)).astype(np.int64), n - 1)
+
+    key = cell(x[ok], nx) * ny + cell(y[ok], ny)
+    if groups is not None:
+        key += np.unique(np.asarray(groups)[ok], return_inverse=True)[1].astype(np.int64) * (nx * ny)
+    first = np.unique(key, return_index=True)[1]
+    return ok[np.sort(first)]
+
+
+def _m4(x, ys, bins: int) -> np.ndarray:
+    """Indices (ascending) of the first, last, lowest and highest point of each ``y`` of ``ys`` in each of ``bins``
+    equal bins of the sorted ``x``: a line or band through these covers the same pixels as through all points
+    when the bins are no wider than a pixel (M4 decimation), but its drawing no longer grows with the count."""
+    x = np.asarray(x, float)
+    if x.size <= 4 * bins:
+        return np.arange(x.size)
+    span = x[-1] - x[0]
+    b = np.minimum(((x - x[0]) * (bins / span if span > 0 else 0.0)).astype(np.int64), bins - 1)
+    start = np.flatnonzero(np.r_[True, b[1:] != b[:-1]])
+    keep = [start, np.r_[start[1:] - 1, x.size - 1]]
+    for y in ys:
+        order = np.lexsort((np.asarray(y, float), b))  # by bin, then value: NaN last
+        first = np.searchsorted(b[order], b[start])
+        keep += [order[first], order[np.r_[first[1:] - 1, x.size - 1]]]
+    return np.unique(np.concatenate(keep))
+
+
+def _lattice(fig) -> tuple[int, int]:
+    """The figure's size in pixels at ``_DPI``: a lattice for :func:`_thin` no coarser than any axes' pixels."""
+    w, h = fig.get_size_inches()
+    return int(w * _DPI), int(h * _DPI)
 
 
 def _pass_colour(i: int) -> str:
@@ -352,6 +443,32 @@ def _runs(mask) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in edges.reshape(-1, 2)]
 
 
+def _time_coloured_track(x, y, tnum, drawn, *, cmap, **kw):
+    """LineCollection of the track ``x``, ``y``: segment i (epoch i → i + 1, where ``drawn[i]``) coloured by
+    ``tnum[i]`` on ``cmap``. The colour map has ``N`` colours, so each run of consecutive segments that fall
+    on one colour is drawn as one polyline: the picture of one path per epoch (the colours, the colour bar's
+    range), from a few hundred paths instead of tens of thousands."""
+    import matplotlib  # matplotlib on first drawing (module docstring)
+    from matplotlib.collections import LineCollection  # matplotlib on first drawing (module docstring)
+    from matplotlib.colors import Normalize  # matplotlib on first drawing (module docstring)
+
+    cmap = matplotlib.colormaps[cmap] if isinstance(cmap, str) else cmap
+    seg = np.flatnonzero(drawn)
+    tseg = np.asarray(tnum, float)[seg]
+    if not seg.size:
+        lc = LineCollection([], cmap=cmap, **kw)
+        lc.set_array(tseg)
+        return lc
+    norm = Normalize(tseg.min(), tseg.max())
+    level = np.minimum((np.asarray(norm(tseg)) * cmap.N).astype(int), cmap.N - 1)  # as Colormap.__call__
+    start = np.flatnonzero(np.r_[True, (np.diff(seg) != 1) | (np.diff(level) != 0)])
+    stop = np.r_[start[1:], seg.size]
+    lines = [np.column_stack([x[seg[a]:seg[b - 1] + 2], y[seg[a]:seg[b - 1] + 2]]) for a, b in zip(start, stop)]
+    lc = LineCollection(lines, cmap=cmap, norm=norm, **kw)
+    lc.set_array(tseg[start])
+    return lc
+
+
 def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=None, landmarks=None,
                      convergence_deg=None, crs_name: str = "", title: str = "", stop_speed: float | None = 0.5) -> None:
     """Track chart at true scale: the boat's track coloured by time over the centreline, km posts, gauges
@@ -359,7 +476,6 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     grid-north arrow."""
     plt = _pyplot()
     import matplotlib.dates as mdates  # matplotlib on first drawing (module docstring)
-    from matplotlib.collections import LineCollection  # matplotlib on first drawing (module docstring)
 
     e = epochs[np.isfinite(epochs.x) & np.isfinite(epochs.y)]
     t = _utc(e.time)
@@ -367,12 +483,10 @@ def plot_track_chart(epochs, path, *, centreline=None, stations=None, gauges=Non
     x, y = e.x.to_numpy(), e.y.to_numpy()
     sec = seconds_since(t, t[0])
     gap = np.r_[False, np.diff(sec) > 10]  # do not draw across outages
-    seg = np.stack([np.column_stack([x[:-1], y[:-1]]), np.column_stack([x[1:], y[1:]])], axis=1)[~gap[1:]]
     ref_x = np.r_[x, centreline.x if centreline is not None else []]
     ref_y = np.r_[y, centreline.y if centreline is not None else []]
     fig, ax = plt.subplots(figsize=_map_figsize(ref_x, ref_y))
-    lc = LineCollection(seg, cmap="plasma", linewidths=1.6, zorder=4)
-    lc.set_array(tnum[:-1][~gap[1:]])
+    lc = _time_coloured_track(x, y, tnum, ~gap[1:], cmap="plasma", linewidths=1.6, zorder=4)
     ax.add_collection(lc)
     _draw_reference(ax, centreline, stations, gauges, landmarks)
     npass = max(int(e["pass"].max()), 1)
@@ -478,7 +592,6 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
                  fontproperties={"size": 8})
     _km_axes(ax, crs_name)
     _pad_limits(ax, x, y)
-    fig.canvas.draw()
     _scale_bar(ax)
     _north_arrow(ax, convergence_deg)
     ax.set_title(title or "Velocity over ground along the track", fontsize=11)
@@ -504,7 +617,6 @@ def plot_velocity_vectors(epochs, path, *, centreline=None, gauges=None, stop_sp
         az.set_xlabel("easting (m)")
         az.set_ylabel("northing (m)")
         _pad_limits(az, x[sel], y[sel], 0.12)
-        fig.canvas.draw()
         _scale_bar(az)
         _north_arrow(az, None, loc=(0.93, 0.78))
         tt = t[sel]
@@ -738,7 +850,9 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
     lifted by the chart-datum height at the boat's chainage (the passes' mean CD-height profile, or the
     day's median without one). Below: the residual GNSS − (tide + CD height) per pass."""
     plt = _pyplot()
-    s = soundings[np.isfinite(soundings.water_surface_m) & np.isfinite(soundings.tide_m)].sort_values("time")
+    s = soundings[[c for c in ("time", "water_surface_m", "tide_m", "tide_uncertainty_m", "chainage_m", "pass")
+                   if c in soundings]]  # only the columns drawn: a row selection of all of them costs more
+    s = s[np.isfinite(s.water_surface_m) & np.isfinite(s.tide_m)].sort_values("time")
     s = s.iloc[::5]  # 1 Hz is plenty
     if not len(s):
         _plot_tide_only(soundings, path, title=title)
@@ -755,16 +869,21 @@ def plot_water_level(soundings, path, *, cd_profile=None, max_gap_s: float = 3.0
     model = tide + cd
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(13, 7), sharex=True, gridspec_kw={"height_ratios": [1.7, 1]})
     passes = s["pass"].to_numpy()
-    a1.plot(t, model, color="k", lw=1.0, label=f"modelled tide at the boat + {how}")
-    if "tide_uncertainty_m" in s and np.isfinite(s.tide_uncertainty_m).any():
-        u = s.tide_uncertainty_m.to_numpy(float)
-        a1.fill_between(t, model - u, model + u, color="k", alpha=0.12, lw=0, label="tide ±1σ")
+    sec = seconds_since(t, t[0])
+    u = s.tide_uncertainty_m.to_numpy(float) if "tide_uncertainty_m" in s else np.full(len(s), np.nan)
+    k = _m4(sec, (model, model - u, model + u), _lattice(fig)[0])  # the pixels' worth of the curve and band
+    a1.plot(t[k], model[k], color="k", lw=1.0, label=f"modelled tide at the boat + {how}")
+    if np.isfinite(u).any():
+        a1.fill_between(t[k], (model - u)[k], (model + u)[k], color="k", alpha=0.12, lw=0, label="tide ±1σ")
     a2.axhspan(-0.05, 0.05, color="0.88", lw=0, label="±0.05 m")
+    resid = surface - model
+    on1 = _thin(sec, surface, passes, cells=_lattice(fig))  # the dots the pixels can show (a million pings)
+    on2 = _thin(sec, resid, passes, cells=_lattice(fig))
     for p in np.unique(passes):
-        sel = passes == p
         name = f"pass {p}" if p > 0 else "not on a pass"
-        a1.plot(t[sel], surface[sel], ".", ms=1.2, color=_pass_colour(p), label=f"GNSS water surface, {name}")
-        a2.plot(t[sel], (surface - model)[sel], ".", ms=1.2, color=_pass_colour(p), label=name)
+        k1, k2 = on1[passes[on1] == p], on2[passes[on2] == p]
+        a1.plot(t[k1], surface[k1], ".", ms=1.2, color=_pass_colour(p), label=f"GNSS water surface, {name}")
+        a2.plot(t[k2], resid[k2], ".", ms=1.2, color=_pass_colour(p), label=name)
     for ax in (a1, a2):
         _gnss_gaps(ax, t, max(max_gap_s, 5.0), label=ax is a1)
         ax.grid(alpha=0.3)
