@@ -21,8 +21,15 @@ def seconds_since(t, epoch) -> np.ndarray:
     """
     t = np.asarray(t, "datetime64[ns]")
     epoch = np.asarray(epoch, "datetime64[ns]")
-    out = (t - epoch) / np.timedelta64(1, "s")
-    return np.where(np.isnat(t) | np.isnat(epoch), np.nan, out)
+    # integer nanoseconds / 1e9: what timedelta64 / timedelta64(1, "s") computes, without its slow loop
+    with np.errstate(over="ignore"):
+        out = np.subtract(t.view(np.int64), epoch.view(np.int64)) / 1e9
+    nat = np.isnat(t) | np.isnat(epoch)
+    if out.ndim == 0 or nat.shape != out.shape:
+        return np.where(nat, np.nan, out)
+    if nat.any():
+        out[nat] = np.nan
+    return out
 
 
 def to_seconds(t) -> np.ndarray:

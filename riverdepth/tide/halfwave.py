@@ -27,16 +27,35 @@ from ..utc import seconds_since
 __all__ = ["halfwave_level", "halfwave_level_rows", "sine_halfwave", "as_utc_ns"]
 
 
-def sine_halfwave(t, t_i, h_i, t_j, h_j):
+def sine_halfwave(t, t_i, h_i, t_j, h_j, *, phase: bool = False):
     """The sine half-wave at times ``t`` between (t_i, h_i) and (t_j, h_j); float seconds, metres.
 
-    All arguments broadcast against each other. This is the only implementation of the formula.
+    All arguments broadcast against each other. This is the only implementation of the formula (its two
+    halves, :func:`halfwave_sine` and :func:`halfwave_heights`, serve callers that share one sine between
+    curves). With ``phase``, also :func:`sin_pi_tau` (the tables' error shape).
     """
+    m, a = halfwave_heights(h_i, h_j)
+    sine = halfwave_sine(t, t_i, t_j)
+    level = m + a * sine
+    return (level, sin_pi_tau(sine)) if phase else level
+
+
+def halfwave_sine(t, t_i, t_j):
+    """sin(2π(t − t0)/T), t0 = (t_i + t_j)/2, T = 2(t_j − t_i): −1 at t_i, +1 at t_j."""
     t0 = 0.5 * (t_i + t_j)
     period = 2.0 * (t_j - t_i)
-    m = 0.5 * (h_i + h_j)
-    a = 0.5 * (h_j - h_i)
-    return m + a * np.sin(2.0 * np.pi * (t - t0) / period)
+    return np.sin(2.0 * np.pi * (t - t0) / period)
+
+
+def halfwave_heights(h_i, h_j):
+    """Mean level m = (h_i + h_j)/2 and amplitude a = (h_j − h_i)/2 of the half-wave."""
+    return 0.5 * (h_i + h_j), 0.5 * (h_j - h_i)
+
+
+def sin_pi_tau(sine):
+    """sin(π·τ), τ = (t − t_i)/(t_j − t_i) the phase in [0, 1], from the half-wave's sine: its angle lies in
+    [−π/2, π/2] between the extremes, so this is the angle's cosine, without a second trigonometric call."""
+    return np.sqrt(np.maximum(1.0 - sine * sine, 0.0))
 
 
 # --------------------------------------------------------------------------------------------------
@@ -55,7 +74,7 @@ def as_utc_ns(x, *, what: str = "time") -> np.ndarray:
         return np.asarray(x.astype("datetime64[ns]"))
     arr = np.asarray(x) if not isinstance(x, _dt.datetime) else np.asarray(x, dtype=object)
     if arr.dtype.kind == "M":
-        return arr.astype("datetime64[ns]")
+        return arr.astype("datetime64[ns]", copy=False)
     if arr.dtype.kind in "biufc":
         raise TideError(f"{what}: got numbers ({arr.dtype}); expected datetime64, ISO 8601 strings such as "
                         "'2006-08-02T03:28:00Z' or datetime objects (UTC)")

@@ -46,14 +46,15 @@ import numpy as np
 from ..errors import RiverdepthWarning, TideError
 from ..io.tides import Gauge
 from ..utc import to_ns, to_seconds
-from .halfwave import as_utc_ns
+from .halfwave import as_utc_ns, halfwave_heights, halfwave_sine, sin_pi_tau
 from .pairing import EventPairs, pair_events
-from .sources import GaugeSource, TableSource
+from .sources import GaugeSource, TableSource, phase_sigma_of
 
 __all__ = ["RiverTide", "TideResult", "TideFlag", "EventPairs", "as_source"]
 
 logger = logging.getLogger(__name__)
 _DAY = 86400.0
+_BLOCK = 1 << 15  # points per block in RiverTide.level (256 kB per float array)
 
 
 class TideFlag(enum.IntFlag):
@@ -244,9 +245,25 @@ class RiverTide:
     def _interval_arrays(self, a: int, p: EventPairs | None) -> dict:
         if p is None:
             return {"blend": True}
-        ta, tb = self._events[a].t[p.index_a], self._events[a + 1].t[p.index_b]
-        return {"blend": False, "ta": ta, "dt": tb - ta, "tb": tb, "lo": np.minimum(ta, tb),
-                "hi": np.maximum(ta, tb), "ok": p.contiguous}
+        ea, eb = self._events[a], self._events[a + 1]
+        ta, tb = ea.t[p.index_a], eb.t[p.index_b]
+        dt = tb - ta
+        iv = {"blend": False, "ta": ta, "dt": dt, "tb": tb, "lo": np.minimum(ta, tb), "hi": np.maximum(ta, tb),
+              "ok": p.contiguous, "ia": p.index_a, "ib": p.index_b, "dta": np.diff(ta), "dtb": np.diff(tb),
+              "ta1": ta[1:], "dt1": dt[1:],  # the interval's right-hand event
+              "lo_next": np.r_[np.minimum(ta, tb), np.inf], "ok_by_count": np.r_[False, p.contiguous, False],
+              "sine": None}
+        sa, sb = self.sources[a], self.sources[a + 1]
+        if all(isinstance(g, TableSource) and g.method == "tables" for g in (sa, sb)):
+            # two sine tables: between paired events that follow each other at both gauges, the phase τ
+            # *is* each gauge's phase in its own interval, so both half-waves share one sine of τ
+            sn = {"next": (np.diff(p.index_a) == 1) & (np.diff(p.index_b) == 1)}
+            for key, g, e, idx in (("a", sa, ea, p.index_a), ("b", sb, eb, p.index_b)):
+                sn["m" + key], sn["amp" + key] = halfwave_heights(e.h[idx[:-1]], e.h[idx[1:]])
+                sn["peak" + key] = g._peak_sigma()[idx[:-1]] if g._sigma_override is None else None
+                sn["sigma" + key] = g._sigma_override
+            iv["sine"] = sn
+        return iv
 
     def _span(self) -> tuple[np.datetime64, np.datetime64]:
         nat = np.datetime64("NaT", "ns")
@@ -274,30 +291,60 @@ class RiverTide:
         sa, sb = self.sources[k], self.sources[k + 1]
         iv = self._intervals[k]
         if iv["blend"]:
-            return ((1.0 - w) * sa._level_s(t) + w * sb._level_s(t),
-                    (1.0 - w) * sa._sigma_s(t) + w * sb._sigma_s(t))
-        n_ev = iv["ta"].size
-        # Event k's interpolated time lies in [lo_k, hi_k] for every w, and lo, hi are increasing: columns
-        # below c_hi are surely <= t, columns from c_lo on surely > t. Only the few columns between
-        # (plus one each side) need the per-row comparison count, so memory stays (n, few) for long tables.
-        c_hi = np.searchsorted(iv["hi"], t, side="right")
-        c_lo = np.searchsorted(iv["lo"], t, side="right")
-        width = min(n_ev, int((c_lo - c_hi).max(initial=0)) + 2)
-        start = np.clip(c_hi - 1, 0, n_ev - width)
-        cols = start[:, None] + np.arange(width)
-        tr = iv["ta"][cols] + w[:, None] * iv["dt"][cols]
-        jl = np.clip((tr <= t[:, None]).sum(axis=1) - 1, 0, width - 2)
-        j = start + jl
-        t_lo = iv["ta"][j] + w * iv["dt"][j]
-        t_hi = iv["ta"][j + 1] + w * iv["dt"][j + 1]
-        inside = (t >= tr[:, 0]) & (t <= tr[:, -1])
+            (la, ea), (lb, eb) = sa._level_sigma_s(t), sb._level_sigma_s(t)
+            return (1.0 - w) * la + w * lb, (1.0 - w) * ea + w * eb
+        ta, dt = iv["ta"], iv["dt"]
+        n_ev = ta.size
+        # j + 1 = how many interpolated events T_c(w) = ta_c + w·dt_c are <= t. T_c lies in [lo_c, hi_c] for
+        # every w, and lo, hi increase: the events with hi_c <= t surely are; the next ones are tested one
+        # column at a time, only on the rows where lo_c <= t (few: t within the lag of an event).
+        count = np.searchsorted(iv["hi"], t, side="right")
+        rows = np.flatnonzero(iv["lo_next"][count] <= t)  # lo_next[n_ev] = inf: no column left
+        while rows.size:
+            c = count[rows]
+            rows = rows[ta[c] + w[rows] * dt[c] <= t[rows]]
+            count[rows] += 1
+            rows = rows[iv["lo_next"][count[rows]] <= t[rows]]
+        j = count - 1
+        np.clip(j, 0, n_ev - 2, out=j)
+        t_lo = ta.take(j) + w * dt.take(j)
+        t_hi = iv["ta1"].take(j) + w * iv["dt1"].take(j)
         tau = (t - t_lo) / (t_hi - t_lo)
-        t_a = iv["ta"][j] + tau * (iv["ta"][j + 1] - iv["ta"][j])
-        t_b = iv["tb"][j] + tau * (iv["tb"][j + 1] - iv["tb"][j])
-        level = (1.0 - w) * sa._level_s(t_a) + w * sb._level_s(t_b)
-        sigma = (1.0 - w) * sa._sigma_s(t_a) + w * sb._sigma_s(t_b)
-        ok = inside & iv["ok"][j]
-        return np.where(ok, level, np.nan), np.where(ok, sigma, np.nan)
+        # inside [T_0, T_last] and the interval usable: count in 1 .. n_ev - 1, or t exactly at T_last
+        good = iv["ok_by_count"].take(count)
+        end = np.flatnonzero(count == n_ev)  # also NaN times
+        if end.size:
+            good[end] = iv["ok"][-1] & (t[end] == ta[-1] + w[end] * dt[-1])
+        sn = iv["sine"]
+        if sn is None:
+            other = np.arange(t.size)
+            level, sigma = np.empty(t.size), np.empty(t.size)
+        else:
+            sine = halfwave_sine(tau, 0.0, 1.0)
+            wa = 1.0 - w
+            level = wa * (sn["ma"].take(j) + sn["ampa"].take(j) * sine) + w * (sn["mb"].take(j) + sn["ampb"].take(j) * sine)
+            if sn["peaka"] is None and sn["peakb"] is None:
+                sigma = wa * sn["sigmaa"] + w * sn["sigmab"]
+            else:
+                phase = sin_pi_tau(sine)
+                sigma = wa * (sn["sigmaa"] if sn["peaka"] is None else phase_sigma_of(sn["peaka"].take(j), phase)) \
+                    + w * (sn["sigmab"] if sn["peakb"] is None else phase_sigma_of(sn["peakb"].take(j), phase))
+            other = np.flatnonzero(~sn["next"].take(j))  # a sub-event (agger) at one gauge between the pairs
+        if other.size:
+            jo, tau_o = j[other], tau[other]
+            t_a = ta[jo] + tau_o * iv["dta"][jo]
+            t_b = iv["tb"][jo] + tau_o * iv["dtb"][jo]
+            level[other], sigma[other] = self._at_phase(sa, sb, w[other], t_a, t_b, iv["ia"][jo], iv["ib"][jo])
+        np.copyto(level, np.nan, where=~good)
+        np.copyto(sigma, np.nan, where=~good)
+        return level, sigma
+
+    @staticmethod
+    def _at_phase(sa, sb, w, t_a, t_b, near_a, near_b):
+        """(1 − w)·H_A(t_A) + w·H_B(t_B) and the errors alike; the paired events at or before t_A, t_B
+        (near_a, near_b) start each gauge's interval search."""
+        (la, ea), (lb, eb) = sa._level_sigma_s(t_a, near_a), sb._level_sigma_s(t_b, near_b)
+        return (1.0 - w) * la + w * lb, (1.0 - w) * ea + w * eb
 
     def level(self, chainage_m, time) -> TideResult:
         """Tide level (m above CD) at chainages (m) and UTC times; both broadcast, arrays keep the shape.
@@ -315,68 +362,73 @@ class RiverTide:
         s = np.broadcast_to(s, shape).ravel()
         t = to_seconds(np.broadcast_to(t_ns, shape).ravel())
         self._ensure_window(t)
-
         n = s.size
-        level = np.full(n, np.nan)
-        flags = np.zeros(n, dtype=np.uint8)
-        ga = np.full(n, -1, dtype=np.intp)
-        gb = np.full(n, -1, dtype=np.intp)
-        w = np.full(n, np.nan)
-        sigma_method = np.full(n, np.nan)
-        dist_km = np.full(n, np.nan)
-        k_per_km = np.full(n, self.sigma_per_km)
+        if n <= _BLOCK:
+            out = self._level_block(s, t)
+        else:  # blocks: the temporaries stay in the cache and are reused, not page-faulted in afresh
+            out = (np.empty(n), np.empty(n, np.uint8), np.empty(n, np.intp), np.empty(n, np.intp), np.empty(n),
+                   np.empty(n))
+            for a in range(0, n, _BLOCK):
+                for o, r in zip(out, self._level_block(s[a:a + _BLOCK], t[a:a + _BLOCK])):
+                    o[a:a + _BLOCK] = r
+        return TideResult(*(o.reshape(shape) for o in out))
+
+    def _level_block(self, s: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, ...]:
+        """level(), flat, on float-second times: (level, flags, gauge_a, gauge_b, w, uncertainty)."""
+        # every point's gauge interval k, weight w and distance to the nearest gauge at once, as if between
+        # gauges; then the few points beyond the end gauges (or NaN) are set apart
         ch = self.chainages_m
         last = ch.size - 1
-
-        finite = np.isfinite(s)
-        below = finite & (s < ch[0])
-        above = finite & (s > ch[-1])
-        inner = np.flatnonzero(finite & ~below & ~above)
-        flags[~finite | below | above] |= np.uint8(TideFlag.BEYOND_GAUGES)
-
-        for mask, gi in ((below, 0), (above, last)):
-            idx = np.flatnonzero(mask)
-            ga[idx] = gb[idx] = gi
-            w[idx] = 0.0
-            dist_km[idx] = np.abs(s[idx] - ch[gi]) / 1000.0
-            k_per_km[idx] = self.sigma_beyond_per_km
-            if self.beyond == "hold" and idx.size:
-                level[idx] = self.sources[gi]._level_s(t[idx])
-                sigma_method[idx] = self.sources[gi]._sigma_s(t[idx])
-
+        n = s.size
         if last == 0:  # a single gauge: "inside" means exactly at it
-            ga[inner] = gb[inner] = 0
-            w[inner] = 0.0
-            dist_km[inner] = 0.0
-            level[inner] = self.sources[0]._level_s(t[inner])
-            sigma_method[inner] = self.sources[0]._sigma_s(t[inner])
-        elif inner.size:
-            k = np.clip(np.searchsorted(ch, s[inner], side="right") - 1, 0, last - 1)
-            order = np.argsort(k, kind="stable")
-            inner, k = inner[order], k[order]
-            bounds = np.flatnonzero(np.diff(k)) + 1
-            for idx, kk in zip(np.split(inner, bounds), k[np.r_[0, bounds]]):  # loop over gauge intervals
-                kk = int(kk)
-                wi = (s[idx] - ch[kk]) / (ch[kk + 1] - ch[kk])
-                ga[idx], gb[idx], w[idx] = kk, kk + 1, wi
-                dist_km[idx] = np.minimum(s[idx] - ch[kk], ch[kk + 1] - s[idx]) / 1000.0
-                at_a, at_b = wi == 0.0, wi == 1.0
-                mid = ~(at_a | at_b)
-                out, sig = np.full(idx.size, np.nan), np.full(idx.size, np.nan)
-                if mid.any():
-                    out[mid], sig[mid] = self._between(kk, t[idx[mid]], wi[mid])
-                for sel, g in ((at_a, kk), (at_b, kk + 1)):  # at a gauge: its own curve
-                    if sel.any():
-                        out[sel] = self.sources[g]._level_s(t[idx[sel]])
-                        sig[sel] = self.sources[g]._sigma_s(t[idx[sel]])
-                level[idx], sigma_method[idx] = out, sig
+            k = np.zeros(n, np.intp)
+            w, dist_km = np.zeros(n), np.zeros(n)
+        else:
+            k = np.searchsorted(ch, s, side="right") - 1
+            np.clip(k, 0, last - 1, out=k)
+            c0, c1 = ch[k], ch[k + 1]
+            w = (s - c0) / (c1 - c0)
+            dist_km = np.minimum(s - c0, c1 - s) / 1000.0
+        ga, gb = k, k + 1 if last else k.copy()
+        k_per_km = np.full(n, self.sigma_per_km)
+        flags = np.zeros(n, np.uint8)
+        off = np.flatnonzero(~((s >= ch[0]) & (s <= ch[-1])))  # beyond the ends, or NaN
+        off_fin = np.zeros(0, np.intp)
+        if off.size:
+            so = s[off]
+            fin = np.isfinite(so)
+            end = np.where(so < ch[0], 0, last)
+            ga[off] = gb[off] = np.where(fin, end, -1)
+            w[off] = np.where(fin, 0.0, np.nan)
+            dist_km[off] = np.abs(so - ch[end]) / 1000.0  # NaN for a NaN chainage
+            k_per_km[off] = self.sigma_beyond_per_km
+            flags[off] = np.uint8(TideFlag.BEYOND_GAUGES)
+            off_fin = off[fin]
 
-        computed = finite & ~((below | above) & (self.beyond == "refuse"))
-        flags[computed & np.isnan(level)] |= np.uint8(TideFlag.OUTSIDE_TABLES)
-        unc = np.hypot(sigma_method, k_per_km * dist_km)
-        unc = np.where(np.isfinite(level), unc, np.nan)
-        return TideResult(level.reshape(shape), flags.reshape(shape), ga.reshape(shape), gb.reshape(shape),
-                          w.reshape(shape), unc.reshape(shape))
+        level = np.full(n, np.nan)
+        sigma_method = np.full(n, np.nan)
+        # a gauge's own curve at it (w = 0 or 1) and held beyond the ends; usually few points
+        own = (w == 0.0) | (w == 1.0)
+        if self.beyond == "refuse":
+            own[off_fin] = False
+        own = np.flatnonzero(own)
+        g_own = np.where(w[own] == 0.0, ga[own], gb[own])
+        for g in np.unique(g_own):
+            idx = own[g_own == g]
+            level[idx], sigma_method[idx] = self.sources[g]._level_sigma_s(t[idx])
+        if last:  # between gauges: one pass per gauge interval
+            k_mid = np.where((w > 0.0) & (w < 1.0), k, last)  # last: not between
+            for kk in np.flatnonzero(np.bincount(k_mid, minlength=last + 1)[:last]):
+                idx = np.flatnonzero(k_mid == kk)
+                level[idx], sigma_method[idx] = self._between(int(kk), t[idx], w[idx])
+
+        missing = np.isnan(level)
+        not_computed = off[~np.isfinite(s[off])] if self.beyond == "hold" else off
+        missing[not_computed] = False
+        flags |= missing.view(np.uint8) * np.uint8(TideFlag.OUTSIDE_TABLES)
+        x = k_per_km * dist_km
+        unc = np.sqrt(sigma_method * sigma_method + x * x)  # hypot, without np.hypot's cost; NaN with the level
+        return level, flags, ga, gb, w, unc
 
     def at_gauge(self, name: str, time) -> np.ndarray:
         """One gauge's own curve (m) at UTC times; NaN outside its coverage. Shaped like ``time``."""

@@ -170,7 +170,15 @@ class GaugeSource:
 
     def _sigma_s(self, t: np.ndarray) -> np.ndarray:
         """The method's error (1 σ, m) at float times ``t``; NaN where there is no level."""
-        return np.where(np.isfinite(self._level_s(t)), self.sigma_m, np.nan)
+        return self._level_sigma_s(t)[1]
+
+    def _level_sigma_s(self, t: np.ndarray, near: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Level and method error at float times ``t`` in one pass (the error needs the level's NaNs).
+
+        ``near``: for tables, an index of :meth:`_events_s` at or before each t (a hint, see interval_index).
+        """
+        level = self._level_s(t)
+        return level, np.where(np.isfinite(level), self.sigma_m, np.nan)
 
     def extremes(self, start=None, end=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """High and low waters ``(times datetime64[ns], heights m, kinds)`` between ``start`` and ``end``.
@@ -295,11 +303,31 @@ def at_finite_times(t, level_of) -> np.ndarray:
     return out
 
 
-def interval_index(t: np.ndarray, tx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Index i of the interval [tx[i], tx[i+1]] holding each t (clipped) and whether t is inside [tx0, txN]."""
-    i = np.clip(np.searchsorted(tx, t, side="right") - 1, 0, tx.size - 2)
+def interval_index(t: np.ndarray, tx: np.ndarray, near: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Index i of the interval [tx[i], tx[i+1]] holding each t (clipped) and whether t is inside [tx0, txN].
+
+    ``near``: a known index at or before each t's interval (tx[near] <= t), e.g. the event that starts a
+    paired interval; i is then found by stepping forward (0 or 1 step, a few at a double low water)
+    instead of searching the whole table.
+    """
+    n = tx.size - 2
+    if near is None:
+        i = np.clip(np.searchsorted(tx, t, side="right") - 1, 0, n)
+    else:
+        i = np.minimum(near, n)
+        rows = np.flatnonzero((i < n) & (tx[i + 1] <= t))
+        while rows.size:
+            i[rows] += 1
+            rows = rows[i[rows] < n]
+            rows = rows[tx[i[rows] + 1] <= t[rows]]
     inside = (t >= tx[0]) & (t <= tx[-1])
     return i, inside
+
+
+def phase_sigma_of(peak, sin_pi_tau):
+    """The tables' error: peak × sin(π·τ) ⊕ the extremes' own error (see :meth:`TableSource.phase_sigma`)."""
+    x = peak * sin_pi_tau
+    return np.sqrt(x * x + DEFAULT_SIGMA_M["tables_extreme_m"] ** 2)  # hypot, without np.hypot's cost
 
 
 class TableSource(GaugeSource):
@@ -315,6 +343,7 @@ class TableSource(GaugeSource):
     def __init__(self, name: str, times, heights, kinds, **kw):
         super().__init__(name, **kw)
         self.events = validate_extremes(self.name, self.source, times, heights, kinds)
+        self._peak: np.ndarray | None = None
 
     @classmethod
     def from_gauge(cls, g: Gauge, *, sigma_m: float | None = None) -> "TableSource":
@@ -345,6 +374,8 @@ class TableSource(GaugeSource):
         per-km term underestimates it there — is calibrated on the simulated survey days (95–97 % of the
         soundings within their 95 % TVU; docs/architecture.md §4.6).
         """
+        if self._peak is not None:
+            return self._peak
         ev = self.events
         dt = np.diff(ev.t)
         ok = ~ev.gap
@@ -353,22 +384,19 @@ class TableSource(GaugeSource):
             if dt.size > 1 else np.full(dt.size, np.nan)
         asym = np.where(np.isfinite(nb), (dt - nb) / (dt + nb), 0.0)
         frac = np.maximum(DEFAULT_SIGMA_M["tables_peak_fraction"], DEFAULT_SIGMA_M["tables_asymmetry_factor"] * asym)
-        return np.abs(np.diff(ev.h)) * frac
+        self._peak = np.abs(np.diff(ev.h)) * frac
+        return self._peak
 
     def phase_sigma(self, t: np.ndarray) -> np.ndarray:
         """The sine half-wave's error (1 σ, m) at float times ``t``: peak × sin(π·τ), τ the phase between
         the extremes around t (:meth:`_peak_sigma`), ⊕ the extremes' own error; NaN where there is no level."""
         ev = self.events
         i, inside = interval_index(t, ev.t)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            tau = np.clip((t - ev.t[i]) / (ev.t[i + 1] - ev.t[i]), 0.0, 1.0)
-        sigma = np.hypot(self._peak_sigma()[i] * np.sin(np.pi * tau), DEFAULT_SIGMA_M["tables_extreme_m"])
+        sigma = self._phase_sigma_at(i, sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1], phase=True)[1])
         return np.where(inside & ~ev.gap[i], sigma, np.nan)
 
-    def _sigma_s(self, t):
-        if self._sigma_override is not None or self.method != "tables":
-            return super()._sigma_s(t)
-        return self.phase_sigma(t)
+    def _phase_sigma_at(self, i, sin_pi_tau):
+        return phase_sigma_of(self._peak_sigma()[i], sin_pi_tau)
 
     def _default_sigma(self):
         """RMS over the table of :meth:`phase_sigma` (mean of sin² over a half-cycle is ½, time-weighted)."""
@@ -389,6 +417,19 @@ class TableSource(GaugeSource):
         i, inside = interval_index(t, ev.t)
         out = self._curve(t, i)
         return np.where(inside & ~ev.gap[i], out, np.nan)
+
+    def _level_sigma_s(self, t, near=None):
+        # one interval search for both, and for the tables' phase error one sine (sin(πτ) from the level's)
+        ev = self.events
+        i, inside = interval_index(t, ev.t, near)
+        if self._sigma_override is None and self.method == "tables":
+            level, sin_pi_tau = sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1], phase=True)
+            sigma = self._phase_sigma_at(i, sin_pi_tau)
+        else:
+            level, sigma = self._curve(t, i), np.full(t.shape, self.sigma_m)
+        np.copyto(level, np.nan, where=~(inside & ~ev.gap[i]))
+        np.copyto(sigma, np.nan, where=np.isnan(level))
+        return level, sigma
 
 
 class ConstantSource(GaugeSource):
