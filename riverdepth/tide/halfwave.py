@@ -32,12 +32,12 @@ def sine_halfwave(t, t_i, h_i, t_j, h_j, *, phase: bool = False):
 
     All arguments broadcast against each other. This is the only implementation of the formula (its two
     halves, :func:`halfwave_sine` and :func:`halfwave_heights`, serve callers that share one sine between
-    curves). With ``phase``, also :func:`sin_pi_tau` (the tables' error shape).
+    curves). With ``phase``, also :func:`sin2_pi_tau` (the tables' error shape).
     """
     m, a = halfwave_heights(h_i, h_j)
     sine = halfwave_sine(t, t_i, t_j)
     level = m + a * sine
-    return (level, sin_pi_tau(sine)) if phase else level
+    return (level, sin2_pi_tau(sine)) if phase else level
 
 
 def halfwave_sine(t, t_i, t_j):
@@ -52,10 +52,11 @@ def halfwave_heights(h_i, h_j):
     return 0.5 * (h_i + h_j), 0.5 * (h_j - h_i)
 
 
-def sin_pi_tau(sine):
-    """sin(π·τ), τ = (t − t_i)/(t_j − t_i) the phase in [0, 1], from the half-wave's sine: its angle lies in
-    [−π/2, π/2] between the extremes, so this is the angle's cosine, without a second trigonometric call."""
-    return np.sqrt(np.maximum(1.0 - sine * sine, 0.0))
+def sin2_pi_tau(sine):
+    """sin²(π·τ), τ = (t − t_i)/(t_j − t_i) the phase in [0, 1], from the half-wave's sine: its angle lies in
+    [−π/2, π/2] between the extremes, so this is the angle's cos² = 1 − sine², without a second trigonometric
+    call (and squared, as the tables' error needs it)."""
+    return np.maximum(1.0 - sine * sine, 0.0)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -46,7 +46,7 @@ import numpy as np
 from ..errors import RiverdepthWarning, TideError
 from ..io.tides import Gauge
 from ..utc import to_ns, to_seconds
-from .halfwave import as_utc_ns, halfwave_heights, halfwave_sine, sin_pi_tau
+from .halfwave import as_utc_ns, halfwave_heights, halfwave_sine, sin2_pi_tau
 from .pairing import EventPairs, pair_events
 from .sources import GaugeSource, TableSource, phase_sigma_of
 
@@ -298,13 +298,18 @@ class RiverTide:
         # j + 1 = how many interpolated events T_c(w) = ta_c + w·dt_c are <= t. T_c lies in [lo_c, hi_c] for
         # every w, and lo, hi increase: the events with hi_c <= t surely are; the next ones are tested one
         # column at a time, only on the rows where lo_c <= t (few: t within the lag of an event).
-        count = np.searchsorted(iv["hi"], t, side="right")
-        rows = np.flatnonzero(iv["lo_next"][count] <= t)  # lo_next[n_ev] = inf: no column left
-        while rows.size:
-            c = count[rows]
-            rows = rows[ta[c] + w[rows] * dt[c] <= t[rows]]
-            count[rows] += 1
-            rows = rows[iv["lo_next"][count[rows]] <= t[rows]]
+        t_first, t_last = t.min(), t.max()
+        c = np.searchsorted(iv["hi"], (t_first, t_last), side="right")
+        if c[0] == c[1] < n_ev and iv["lo_next"][c[0]] > t_last:
+            count = c[:1]  # no event between the first and last time (NaN fails): one count, broadcast
+        else:
+            count = np.searchsorted(iv["hi"], t, side="right")
+            rows = np.flatnonzero(iv["lo_next"][count] <= t)  # lo_next[n_ev] = inf: no column left
+            while rows.size:
+                c = count[rows]
+                rows = rows[ta[c] + w[rows] * dt[c] <= t[rows]]
+                count[rows] += 1
+                rows = rows[iv["lo_next"][count[rows]] <= t[rows]]
         j = count - 1
         np.clip(j, 0, n_ev - 2, out=j)
         t_lo = ta.take(j) + w * dt.take(j)
@@ -319,24 +324,29 @@ class RiverTide:
         if sn is None:
             other = np.arange(t.size)
             level, sigma = np.empty(t.size), np.empty(t.size)
-        else:
+        else:  # (1 − w)·(m_A + a_A·sine) + w·(m_B + a_B·sine), errors alike; in place, the same arithmetic
             sine = halfwave_sine(tau, 0.0, 1.0)
             wa = 1.0 - w
-            level = wa * (sn["ma"].take(j) + sn["ampa"].take(j) * sine) + w * (sn["mb"].take(j) + sn["ampb"].take(j) * sine)
-            if sn["peaka"] is None and sn["peakb"] is None:
-                sigma = wa * sn["sigmaa"] + w * sn["sigmab"]
-            else:
-                phase = sin_pi_tau(sine)
-                sigma = wa * (sn["sigmaa"] if sn["peaka"] is None else phase_sigma_of(sn["peaka"].take(j), phase)) \
-                    + w * (sn["sigmab"] if sn["peakb"] is None else phase_sigma_of(sn["peakb"].take(j), phase))
-            other = np.flatnonzero(~sn["next"].take(j))  # a sub-event (agger) at one gauge between the pairs
+            level, lb = sn["ampa"].take(j) * sine, sn["ampb"].take(j) * sine
+            level += sn["ma"].take(j)
+            lb += sn["mb"].take(j)
+            level *= wa
+            lb *= w
+            level += lb
+            phase = sin2_pi_tau(sine) if sn["peaka"] is not None or sn["peakb"] is not None else None
+            sigma = sn["sigmaa"] if sn["peaka"] is None else phase_sigma_of(sn["peaka"].take(j), phase)
+            sigma = sigma * wa  # sigma_m given: a scalar
+            sigma += w * (sn["sigmab"] if sn["peakb"] is None else phase_sigma_of(sn["peakb"].take(j), phase))
+            nxt = sn["next"].take(j)  # False: a sub-event (agger) at one gauge between the pairs
+            other = np.flatnonzero(~np.broadcast_to(nxt, t.shape)) if not nxt.all() else j[:0]
         if other.size:
-            jo, tau_o = j[other], tau[other]
+            jo, tau_o = np.broadcast_to(j, t.shape)[other], tau[other]
             t_a = ta[jo] + tau_o * iv["dta"][jo]
             t_b = iv["tb"][jo] + tau_o * iv["dtb"][jo]
             level[other], sigma[other] = self._at_phase(sa, sb, w[other], t_a, t_b, iv["ia"][jo], iv["ib"][jo])
-        np.copyto(level, np.nan, where=~good)
-        np.copyto(sigma, np.nan, where=~good)
+        if not good.all():
+            np.copyto(level, np.nan, where=~good)
+            np.copyto(sigma, np.nan, where=~good)
         return level, sigma
 
     @staticmethod
@@ -360,40 +370,56 @@ class RiverTide:
         t_ns = as_utc_ns(time, what="RiverTide.level time")
         shape = np.broadcast_shapes(s.shape, t_ns.shape)
         s = np.broadcast_to(s, shape).ravel()
-        t = to_seconds(np.broadcast_to(t_ns, shape).ravel())
-        self._ensure_window(t)
+        t_ns = np.broadcast_to(t_ns, shape).ravel()
+        if self._needs_window:
+            known = t_ns[~np.isnat(t_ns)]
+            if known.size:
+                self._ensure_window(to_seconds(np.array([known.min(), known.max()])))
         n = s.size
-        if n <= _BLOCK:
-            out = self._level_block(s, t)
-        else:  # blocks: the temporaries stay in the cache and are reused, not page-faulted in afresh
-            out = (np.empty(n), np.empty(n, np.uint8), np.empty(n, np.intp), np.empty(n, np.intp), np.empty(n),
-                   np.empty(n))
-            for a in range(0, n, _BLOCK):
-                for o, r in zip(out, self._level_block(s[a:a + _BLOCK], t[a:a + _BLOCK])):
-                    o[a:a + _BLOCK] = r
+        out = (np.empty(n), np.empty(n, np.uint8), np.empty(n, np.intp), np.empty(n, np.intp), np.empty(n),
+               np.empty(n))
+        # in blocks: the temporaries stay in the cache and are reused, not page-faulted in afresh
+        for a in range(0, n, _BLOCK):
+            sl = slice(a, a + _BLOCK)
+            self._level_block(s[sl], to_seconds(t_ns[sl]), [o[sl] for o in out])
         return TideResult(*(o.reshape(shape) for o in out))
 
-    def _level_block(self, s: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, ...]:
-        """level(), flat, on float-second times: (level, flags, gauge_a, gauge_b, w, uncertainty)."""
+    def _level_block(self, s: np.ndarray, t: np.ndarray, out: list[np.ndarray]) -> None:
+        """level() on flat chainages and float-second times, into ``out`` (level, flags, gauge_a, gauge_b,
+        w, uncertainty)."""
+        level, flags, ga, gb, w, unc = out
         # every point's gauge interval k, weight w and distance to the nearest gauge at once, as if between
         # gauges; then the few points beyond the end gauges (or NaN) are set apart
         ch = self.chainages_m
         last = ch.size - 1
         n = s.size
+        s_min, s_max = s.min(), s.max()
+        k = int(np.searchsorted(ch, s_min, side="right")) - 1
+        one = 0 <= k < last and ch[k] < s_min and s_max < ch[k + 1]  # all strictly inside interval k (NaN fails)
         if last == 0:  # a single gauge: "inside" means exactly at it
             k = np.zeros(n, np.intp)
-            w, dist_km = np.zeros(n), np.zeros(n)
+            w[:] = 0.0
+            dist_km = np.zeros(n)
         else:
-            k = np.searchsorted(ch, s, side="right") - 1
-            np.clip(k, 0, last - 1, out=k)
+            if not one:
+                k = np.searchsorted(ch, s, side="right") - 1
+                np.clip(k, 0, last - 1, out=k)
             c0, c1 = ch[k], ch[k + 1]
-            w = (s - c0) / (c1 - c0)
-            dist_km = np.minimum(s - c0, c1 - s) / 1000.0
-        ga, gb = k, k + 1 if last else k.copy()
+            d0 = s - c0
+            np.divide(d0, c1 - c0, out=w)
+            dist_km = np.minimum(d0, c1 - s, out=d0)
+            dist_km /= 1000.0
+        ga[:] = k
+        gb[:] = k + 1 if last else k
+        flags[:] = 0
+        if one:
+            level[:], sigma_method = self._between(k, t, w)
+            dist_km *= self.sigma_per_km
+            self._finish_block(s, level, flags, sigma_method, dist_km, unc, off=np.zeros(0, np.intp))
+            return
         k_per_km = np.full(n, self.sigma_per_km)
-        flags = np.zeros(n, np.uint8)
         off = np.flatnonzero(~((s >= ch[0]) & (s <= ch[-1])))  # beyond the ends, or NaN
-        off_fin = np.zeros(0, np.intp)
+        off_fin = off[:0]
         if off.size:
             so = s[off]
             fin = np.isfinite(so)
@@ -405,14 +431,15 @@ class RiverTide:
             flags[off] = np.uint8(TideFlag.BEYOND_GAUGES)
             off_fin = off[fin]
 
-        level = np.full(n, np.nan)
-        sigma_method = np.full(n, np.nan)
-        # a gauge's own curve at it (w = 0 or 1) and held beyond the ends; usually few points
+        sigma_method = None
+        # a gauge's own curve at it (w = 0 or 1) and held beyond the ends
         own = (w == 0.0) | (w == 1.0)
         if self.beyond == "refuse":
             own[off_fin] = False
         own = np.flatnonzero(own)
         g_own = np.where(w[own] == 0.0, ga[own], gb[own])
+        level[:] = np.nan
+        sigma_method = np.full(n, np.nan)
         for g in np.unique(g_own):
             idx = own[g_own == g]
             level[idx], sigma_method[idx] = self.sources[g]._level_sigma_s(t[idx])
@@ -421,14 +448,15 @@ class RiverTide:
             for kk in np.flatnonzero(np.bincount(k_mid, minlength=last + 1)[:last]):
                 idx = np.flatnonzero(k_mid == kk)
                 level[idx], sigma_method[idx] = self._between(int(kk), t[idx], w[idx])
+        self._finish_block(s, level, flags, sigma_method, k_per_km * dist_km, unc, off=off)
 
+    def _finish_block(self, s, level, flags, sigma_method, x, unc, *, off):
+        """OUTSIDE_TABLES where a level was computed but is NaN; σ = hypot(σ_method, k·d), NaN with the level."""
         missing = np.isnan(level)
         not_computed = off[~np.isfinite(s[off])] if self.beyond == "hold" else off
         missing[not_computed] = False
         flags |= missing.view(np.uint8) * np.uint8(TideFlag.OUTSIDE_TABLES)
-        x = k_per_km * dist_km
-        unc = np.sqrt(sigma_method * sigma_method + x * x)  # hypot, without np.hypot's cost; NaN with the level
-        return level, flags, ga, gb, w, unc
+        np.sqrt(sigma_method * sigma_method + x * x, out=unc)  # hypot, without np.hypot's cost
 
     def at_gauge(self, name: str, time) -> np.ndarray:
         """One gauge's own curve (m) at UTC times; NaN outside its coverage. Shaped like ``time``."""

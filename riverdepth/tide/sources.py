@@ -324,10 +324,9 @@ def interval_index(t: np.ndarray, tx: np.ndarray, near: np.ndarray | None = None
     return i, inside
 
 
-def phase_sigma_of(peak, sin_pi_tau):
+def phase_sigma_of(peak, sin2_pi_tau):
     """The tables' error: peak × sin(π·τ) ⊕ the extremes' own error (see :meth:`TableSource.phase_sigma`)."""
-    x = peak * sin_pi_tau
-    return np.sqrt(x * x + DEFAULT_SIGMA_M["tables_extreme_m"] ** 2)  # hypot, without np.hypot's cost
+    return np.sqrt(peak * peak * sin2_pi_tau + DEFAULT_SIGMA_M["tables_extreme_m"] ** 2)  # hypot, cheaper
 
 
 class TableSource(GaugeSource):
@@ -395,8 +394,8 @@ class TableSource(GaugeSource):
         sigma = self._phase_sigma_at(i, sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1], phase=True)[1])
         return np.where(inside & ~ev.gap[i], sigma, np.nan)
 
-    def _phase_sigma_at(self, i, sin_pi_tau):
-        return phase_sigma_of(self._peak_sigma()[i], sin_pi_tau)
+    def _phase_sigma_at(self, i, sin2_pi_tau):
+        return phase_sigma_of(self._peak_sigma()[i], sin2_pi_tau)
 
     def _default_sigma(self):
         """RMS over the table of :meth:`phase_sigma` (mean of sin² over a half-cycle is ½, time-weighted)."""
@@ -423,8 +422,8 @@ class TableSource(GaugeSource):
         ev = self.events
         i, inside = interval_index(t, ev.t, near)
         if self._sigma_override is None and self.method == "tables":
-            level, sin_pi_tau = sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1], phase=True)
-            sigma = self._phase_sigma_at(i, sin_pi_tau)
+            level, sin2 = sine_halfwave(t, ev.t[i], ev.h[i], ev.t[i + 1], ev.h[i + 1], phase=True)
+            sigma = self._phase_sigma_at(i, sin2)
         else:
             level, sigma = self._curve(t, i), np.full(t.shape, self.sigma_m)
         np.copyto(level, np.nan, where=~(inside & ~ev.gap[i]))

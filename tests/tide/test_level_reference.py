@@ -169,15 +169,19 @@ def _mixed_river():
 
 
 def _queries(rt, n, rng, sort):
+    """Random points (shuffled or time-sorted), or a boat's track up and down the river (time-sorted)."""
     lo, hi = rt.chainages_m[0], rt.chainages_m[-1]
     span = hi - lo
-    s = rng.uniform(lo - 0.1 * span, hi + 0.1 * span, n)
-    s[rng.integers(0, n, 20)] = rng.choice(rt.chainages_m, 20)  # exactly at gauges
-    s[rng.integers(0, n, 5)] = np.nan
     a, b = to_seconds(rt.span[0]), to_seconds(rt.span[1])
     t = rng.uniform(a - 0.1 * (b - a), b + 0.1 * (b - a), n)
     if sort:
         t.sort()
+    if sort == "track":  # blocks of pings inside one gauge interval and between two events
+        s = lo + span * (0.5 - 0.6 * np.cos(2 * np.pi * np.linspace(0, 1.5, n)))
+    else:
+        s = rng.uniform(lo - 0.1 * span, hi + 0.1 * span, n)
+    s[rng.integers(0, n, 20)] = rng.choice(rt.chainages_m, 20)  # exactly at gauges
+    s[rng.integers(0, n, 5)] = np.nan
     t_ns = ns(t - to_seconds(ns(0.0)))
     t_ns[rng.integers(0, n, 5)] = np.datetime64("NaT")
     return s, t_ns
@@ -185,7 +189,7 @@ def _queries(rt, n, rng, sort):
 
 @pytest.mark.parametrize("river", [_m2m4_river, lambda: _m2m4_river(beyond="refuse"), _double_lw_river,
                                    _gap_river, _mixed_river], ids=["m2m4", "m2m4-refuse", "double-lw", "gap", "mixed"])
-@pytest.mark.parametrize("sort", [True, False], ids=["sorted", "shuffled"])
+@pytest.mark.parametrize("sort", [True, False, "track"], ids=["sorted", "shuffled", "track"])
 @pytest.mark.parametrize("block", [1 << 15, 3000], ids=["one-block", "blocks"])
 def test_level_equals_the_previous_implementation(river, sort, block, monkeypatch):
     monkeypatch.setattr(river_module, "_BLOCK", block)
@@ -216,3 +220,19 @@ def test_level_keeps_shapes_and_sigma_matches_phase_sigma():
     q = to_seconds(t)
     np.testing.assert_allclose(g.phase_sigma(q), ref_phase_sigma(g, q), rtol=0, atol=1e-11, equal_nan=True)
     assert np.isfinite(_m2m4(0.0, q[np.isfinite(q)])).all()
+
+
+def test_track_blocks_take_the_one_interval_path(monkeypatch):
+    """On a track most blocks lie inside one gauge interval and between two events: the shortcut is taken."""
+    monkeypatch.setattr(river_module, "_BLOCK", 500)
+    rt = _m2m4_river()
+    s, t = _queries(rt, 20_000, np.random.default_rng(5), "track")
+    s[:] = np.where(np.isnan(s), 0.5 * L, s)
+    t[np.isnat(t)] = t[0]
+    t = np.sort(t)
+    calls = []
+    between = rt._between
+    monkeypatch.setattr(rt, "_between", lambda k, tt, ww: calls.append(tt.size) or between(k, tt, ww))
+    r = rt.level(s, t)
+    assert sum(c == 500 for c in calls) > 10
+    np.testing.assert_allclose(r.level_m, ref_level(rt, s, t)[0], rtol=0, atol=5e-11, equal_nan=True)
