@@ -111,10 +111,10 @@ def as_stored(frame: pd.DataFrame) -> pd.DataFrame:
     """``frame`` with its times cut to the millisecond (``datetime64[ms]``), what a GeoPackage field holds and
     reads back as (GDAL without Arrow cuts, with Arrow it rounds: cutting first makes both write the same file).
     A frame without times is returned as is."""
-    times = [c for c in frame.columns if frame[c].dtype.kind == "M"]
+    times = [c for c in frame.columns if frame[c].dtype.kind == "M" and frame[c].dt.unit != "ms"]
     if not times:
-        return frame
-    out = frame.copy()
+        return frame  # also a frame already stored: its times are in ms
+    out = frame.copy(deep=False)  # the other columns are not copied
     for c in times:
         out[c] = out[c].dt.floor("ms").dt.as_unit("ms")
     return out

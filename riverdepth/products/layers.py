@@ -13,6 +13,7 @@ import shapely
 from ..config import ProductsSettings
 from ..geodesy import Projector
 from ..io.atomic import atomic_write_text
+from ..io.gpkg import as_stored
 from ..utc import seconds_since
 from .approach import gauge_targets, nearest_approach, read_landmarks
 from .styles import load_style, style_names
@@ -60,11 +61,12 @@ def iso_utc(t) -> list[str]:
 
 def soundings_frame(soundings: pd.DataFrame) -> pd.DataFrame:
     """The attribute table of every ping, in :data:`sounding_columns` order, as the layers store it."""
-    cols = {c: soundings[c].to_numpy() for c in sounding_columns if c in soundings}
-    cols["time"] = utc_series(soundings["time"]).to_numpy()
+    # the columns' own arrays (strings stay Arrow strings, times tz-aware: no object arrays), not copied
+    cols = {c: soundings[c].array for c in sounding_columns if c in soundings}
+    cols["time"] = utc_series(soundings["time"]).array
     cols["accepted"] = soundings["accepted"].to_numpy(bool).astype(np.int8)
     cols["tvu_m"] = np.round(soundings["tvu_m"].to_numpy(float), 4)
-    return pd.DataFrame(cols)
+    return pd.DataFrame(cols, copy=False)
 
 
 def targets(result, settings: ProductsSettings) -> tuple[pd.DataFrame, pd.DataFrame | None]:
@@ -101,7 +103,8 @@ def soundings_layer(result, soundings: pd.DataFrame) -> gpd.GeoDataFrame:
     transducer (also written as soundings.parquet)."""
     s = result.soundings
     positioned = s["positioned"].to_numpy()
-    return gpd.GeoDataFrame(soundings[positioned].reset_index(drop=True),
+    # times as the layers store them (as_stored), once for survey.gpkg and soundings.parquet
+    return gpd.GeoDataFrame(as_stored(soundings[positioned].reset_index(drop=True)),
                             geometry=shapely.points(s.x.to_numpy()[positioned], s.y.to_numpy()[positioned]),
                             crs=result.crs)
 
