@@ -25,8 +25,9 @@ def assign_passes(epochs: pd.DataFrame, sound: pd.DataFrame, stop_speed_ms: floa
                                           epochs.chainage_m.to_numpy(), moving)
     k = np.clip(np.searchsorted(epochs.time.to_numpy(), sound.time.to_numpy(), "right") - 1, 0, len(epochs) - 1)
     ping_pass = np.where(sound.positioned, epoch_pass[k], 0)
-    names = [f"{p} {directions.get(p, '')}".strip() if p else "" for p in ping_pass]
-    return epoch_pass, ping_pass, names, directions
+    u, inv = np.unique(ping_pass, return_inverse=True)  # a name per pass, not per ping
+    names = np.array([f"{p} {directions.get(p, '')}".strip() if p else "" for p in u.tolist()], dtype=object)
+    return epoch_pass, ping_pass, names[inv].tolist(), directions
 
 
 def area_passes(epochs: pd.DataFrame, sound: pd.DataFrame, stop_speed_ms: float):

@@ -74,18 +74,40 @@ def multiple_echoes(time, depth, usable, *, draft: float = 0.0, window_s: float 
     use = np.asarray(usable, bool)[order]
     found = np.zeros(d.shape, bool)
     index = pd.DatetimeIndex(time[order])
-    for _ in range(iterations):
-        series = pd.Series(np.where(use & ~found, d, np.nan), index=index)
-        local = series.rolling(f"{window_s}s", center=True, min_periods=3).quantile(0.25).to_numpy()
+    tn, win = index.asi8, int(round(window_s * 1e9))
+
+    def quartile(rows):
+        series = pd.Series(np.where(use[rows] & ~found[rows], d[rows], np.nan), index=index[rows])
+        return series.rolling(f"{window_s}s", center=True, min_periods=3).quantile(0.25).to_numpy()
+
+    local = quartile(slice(None)).copy()  # writable (pandas hands out read-only views)
+    for it in range(iterations):
         with np.errstate(divide="ignore", invalid="ignore"):  # a zero local depth + draft: no multiple there
             ratio = (d + draft) / (local + draft)
         new = use & ~found & ((np.abs(ratio - 2) < 2 * tolerance) | (np.abs(ratio - 3) < 3 * tolerance))
-        if not new.any():
-            break
         found |= new
+        if not new.any() or it + 1 == iterations:
+            break
+        # only the windows holding a new echo change: their quartile, from the samples around them
+        centres = tn[new]
+        rows = np.flatnonzero(_near(tn, centres, 2 * win))
+        redo = _near(tn[rows], centres, win)
+        local[rows[redo]] = quartile(rows)[redo]
     out = np.zeros(time.shape, bool)
     out[order] = found
     return out
+
+
+def _near(tn: np.ndarray, centres: np.ndarray, radius: int) -> np.ndarray:
+    """Mask of the sorted times ``tn`` (int ns) within ``radius`` ns of any of ``centres``.
+
+    A centred rolling statistic at a sample depends only on the samples within half its window: after a
+    few samples change, it is recomputed (exactly, on the same values) only near them.
+    """
+    lo = np.searchsorted(tn, centres - radius, "left")
+    hi = np.searchsorted(tn, centres + radius, "right")
+    edges = np.bincount(lo, minlength=tn.size + 1) - np.bincount(hi, minlength=tn.size + 1)
+    return np.cumsum(edges[:-1]) > 0
 
 
 def _time_order(time):
@@ -120,18 +142,32 @@ def spikes(time, depth, usable, *, window_s: float = 10.0, n_mad: float = 5.0, m
     d = np.asarray(depth, float)[order]
     use = np.asarray(usable, bool)[order] & np.isfinite(d)
     found = np.zeros(d.shape, bool)
-    window = f"{int(round(window_s * 1e9))}ns"
-    for _ in range(max(1, iterations)):
-        series = pd.Series(np.where(use & ~found, d, np.nan), index=index)
-        med = series.rolling(window, center=True, min_periods=min_periods).median().to_numpy()
-        dev = pd.Series(np.abs(series.to_numpy() - med), index=index)
-        mad = dev.rolling(window, center=True, min_periods=min_periods).median().to_numpy()
+    win = int(round(window_s * 1e9))
+    window = f"{win}ns"
+    tn = index.asi8
+
+    def med_mad(rows):
+        values = np.where(use[rows] & ~found[rows], d[rows], np.nan)
+        med = pd.Series(values, index=index[rows]).rolling(window, center=True, min_periods=min_periods).median()
+        med = med.to_numpy()
+        dev = pd.Series(np.abs(values - med), index=index[rows])
+        return med, dev.rolling(window, center=True, min_periods=min_periods).median().to_numpy()
+
+    med, mad = (a.copy() for a in med_mad(slice(None)))  # writable (pandas hands out read-only views)
+    for it in range(max(1, iterations)):
         with np.errstate(invalid="ignore"):
             limit = np.fmax(np.fmax(n_mad * 1.4826 * mad, min_rel * np.abs(med)), min_abs_m)
             new = use & ~found & np.isfinite(med) & (np.abs(d - med) > limit)
-        if not new.any():
-            break
         found |= new
+        if not new.any() or it + 1 >= iterations:
+            break
+        # the median changes within half a window of a new spike, the MAD within a window: recompute both
+        # within two windows, from the samples within four (see _near)
+        centres = tn[new]
+        rows = np.flatnonzero(_near(tn, centres, 4 * win))
+        redo = _near(tn[rows], centres, 2 * win)
+        m, a = med_mad(rows)
+        med[rows[redo]], mad[rows[redo]] = m[redo], a[redo]
     out = np.zeros(np.shape(depth), bool)
     out[order] = found
     return out
