@@ -14,44 +14,24 @@ runs them in order.
 
 __version__ = "0.1.0"
 
-import sys as _sys
+import importlib as _importlib
 
-
-def _interrupted_while_loading(kind, value, tb, _previous=_sys.excepthook):
-    """Ctrl-C in the seconds the package loads (when the ``riverdepth`` command starts): one line instead of a
-    traceback. Hooked only until the imports below finish."""
-    if issubclass(kind, KeyboardInterrupt):
-        print("riverdepth: interrupted while starting; nothing was written", file=_sys.stderr)
-    else:
-        _previous(kind, value, tb)
-
-
-_sys.excepthook = _interrupted_while_loading
-
-from .errors import RiverdepthError
-from .config import SurveyConfig, load_config
-from .flags import Flag
-from .io.nmea import read_nmea
-from .io.ppk import read_pos
-from .io.tides import Gauge, read_tide_tables
-from .io.inspect import inspect_log
-from .centreline.line import Centreline
-from .tide import RiverTide, halfwave_level, load_tide_source, read_gauge_sources
-from .tide.separation import SeparationModel, read_separation
-from .soundings.calibrate import estimate_latency, sound_speed
-from .soundings.tvu import best_order, estimate_tvu
-from .surface.grid import grid_soundings
-from .dredge import Template, read_template, run_dredge
-from .products.approach import nearest_approach
-from .products.redo import redredge
-from .products.output import SurveyProducts, read_products
-from .dredge.compare import compare_surveys
-from .products.change import compare_folders
-from .products.report import write_report
-from .pipeline import SurveyResult, process
-from .sim import SimConfig, simulate_day
-
-_sys.excepthook = _interrupted_while_loading.__defaults__[0]  # loaded: Python's own hook again
+#: public name → the module it comes from; imported on first use (PEP 562), so ``import riverdepth`` and the
+#: ``riverdepth`` command start without loading every stage (pandas, scipy, GDAL, …) first
+_EXPORTS = {
+    "RiverdepthError": ".errors", "SurveyConfig": ".config", "load_config": ".config", "Flag": ".flags",
+    "read_nmea": ".io.nmea", "read_pos": ".io.ppk", "Gauge": ".io.tides", "read_tide_tables": ".io.tides",
+    "inspect_log": ".io.inspect", "Centreline": ".centreline.line", "RiverTide": ".tide",
+    "halfwave_level": ".tide", "load_tide_source": ".tide", "read_gauge_sources": ".tide",
+    "SeparationModel": ".tide.separation", "read_separation": ".tide.separation",
+    "estimate_latency": ".soundings.calibrate", "sound_speed": ".soundings.calibrate",
+    "best_order": ".soundings.tvu", "estimate_tvu": ".soundings.tvu", "grid_soundings": ".surface.grid",
+    "Template": ".dredge", "read_template": ".dredge", "run_dredge": ".dredge",
+    "nearest_approach": ".products.approach", "redredge": ".products.redo", "SurveyProducts": ".products.output",
+    "read_products": ".products.output", "compare_surveys": ".dredge.compare", "compare_folders": ".products.change",
+    "write_report": ".products.report", "SurveyResult": ".pipeline", "process": ".pipeline", "SimConfig": ".sim",
+    "simulate_day": ".sim",
+}
 
 __all__ = [
     "__version__", "RiverdepthError", "SurveyConfig", "load_config", "Flag", "read_nmea", "read_pos", "Gauge",
@@ -62,3 +42,15 @@ __all__ = [
     "simulate_day",
     "compare_surveys", "compare_folders",   # two surveys compared (riverdepth change)
 ]
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'riverdepth' has no attribute {name!r}")
+    value = getattr(_importlib.import_module(_EXPORTS[name], __name__), name)
+    globals()[name] = value  # once
+    return value
+
+
+def __dir__():
+    return sorted({*globals(), *_EXPORTS})

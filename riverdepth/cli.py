@@ -12,27 +12,14 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 from . import __version__
-from .centreline.line import Centreline
-from .centreline.points import locate_points
 from .config import CentrelineSettings, DredgeSettings, ProductsSettings, TideSettings, choices
 from .errors import CentrelineError, OutputExistsError, RiverdepthError
-from .geodesy import Projector, parse_lat_lon, resolve_crs
 from .io.atomic import atomic_write_text, check_writable, os_error_reason
-from .io.inspect import format_report, inspect_log
-from .io.tides import write_series_csv
-from .io.vectors import read_points, read_track, write_centreline
-from .pipeline import process
-from .products import PRODUCTS, check_outputs, regrid, rereport
-from .products.change import compare_folders
-from .products.redo import redredge
-from .products.windows import windows_products
-from .products.plots import plot_tide_day
-from .sim import SimConfig, simulate_day
-from .tide import load_tide_source
-from .tide.query import level_at, parse_step, resolve_place, series_between
+from .products.files import PRODUCTS, check_outputs
+
+# The commands import their stages (pandas, scipy, GDAL, matplotlib …) when they run, so that `riverdepth --help`,
+# a wrong option and the start of every command do not wait for all of them.
 
 log = logging.getLogger("riverdepth")
 
@@ -100,6 +87,7 @@ def _run_time(summary: dict, t0: float) -> float:
 
 
 def cmd_process(args) -> int:
+    from .pipeline import process
     t0 = time.perf_counter()
     result = process(args.config, args.output, overwrite=args.overwrite, progress=not args.quiet,
                      products=args.products)
@@ -114,6 +102,7 @@ def cmd_process(args) -> int:
 
 
 def cmd_grid(args) -> int:
+    from .products.redo import regrid
     overrides = {"cell_m": args.cell, "anisotropy": args.anisotropy, "corridor_across_m": args.corridor_across,
                  "corridor_along_m": args.corridor_along, "grid_extent": args.extent,
                  "contour_interval_m": args.contour_interval, "cross_sections_m": args.sections}
@@ -130,6 +119,7 @@ def cmd_grid(args) -> int:
 
 
 def cmd_report(args) -> int:
+    from .products.redo import rereport
     path = rereport(args.folder)
     if not args.quiet:
         print(f"wrote {path} — open it in a browser")
@@ -137,6 +127,7 @@ def cmd_report(args) -> int:
 
 
 def cmd_dredge(args) -> int:
+    from .products.redo import redredge
     t0 = time.perf_counter()
     d = redredge(args.folder, args.template, dest=args.output, after=args.after, reach_m=args.reach,
                  coverage_min=args.coverage_min)
@@ -159,6 +150,7 @@ def cmd_dredge(args) -> int:
 
 
 def cmd_windows(args) -> int:
+    from .products.windows import windows_products
     out = windows_products(args.folder, args.tide, args.output, draft_m=args.draft, ukc=args.ukc, speed_ms=args.speed,
                            squat_coefficient=args.squat_coefficient, direction=args.direction, start=args.start,
                            end=args.end, step=args.step, width_share=args.width_share, template=args.template,
@@ -201,6 +193,7 @@ def _range(v: dict) -> str:
 
 def _resolution_arg(text: str):
     """--resolution: 'cell' (None), 'auto' (from the before surface) or ALONG,ACROSS in m, both > 0."""
+    import numpy as np
     if text.strip().lower() in ("cell", "auto"):
         return None if text.strip().lower() == "cell" else "auto"
     try:
@@ -213,6 +206,7 @@ def _resolution_arg(text: str):
 
 
 def cmd_change(args) -> int:
+    from .products.change import compare_folders
     t0 = time.perf_counter()
     s = compare_folders(args.before, args.after, args.output, template=args.template, reach_m=args.reach,
                         reference=args.reference, resolution=args.resolution)
@@ -253,6 +247,8 @@ def cmd_change(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    from .pipeline import process
+    from .sim import SimConfig, simulate_day
     folder = Path(args.folder)
     out = folder / "out"
     if (folder / "survey.toml").exists() and not args.overwrite:
@@ -276,6 +272,7 @@ def cmd_demo(args) -> int:
 
 
 def cmd_inspect(args) -> int:
+    from .io.inspect import format_report, inspect_log
     if args.date is not None:
         try:
             dt.date.fromisoformat(args.date)
@@ -290,6 +287,7 @@ def cmd_inspect(args) -> int:
 
 
 def cmd_simulate(args) -> int:
+    from .sim import SimConfig, simulate_day
     folder = Path(args.folder)
     if (folder / "survey.toml").exists() and not args.overwrite:
         raise RiverdepthError(f"{folder}: already holds a survey; pass --overwrite to regenerate it")
@@ -311,11 +309,14 @@ def cmd_simulate(args) -> int:
 
 
 def _tide_source(args):
+    from .centreline.line import Centreline
+    from .tide import load_tide_source
     line = Centreline.read(args.centreline, "auto") if args.centreline else None
     return load_tide_source(args.source, centreline=line, beyond=args.beyond), line
 
 
 def cmd_tide_level(args) -> int:
+    from .tide.query import level_at, resolve_place
     src, line = _tide_source(args)
     info = level_at(src, resolve_place(src, args.chainage_km, args.at, centreline=line), args.time)
     if args.json:
@@ -336,6 +337,10 @@ def cmd_tide_level(args) -> int:
 
 
 def cmd_tide_series(args) -> int:
+    import numpy as np
+
+    from .io.tides import write_series_csv
+    from .tide.query import parse_step, resolve_place, series_between
     src, line = _tide_source(args)
     place = resolve_place(src, args.chainage_km, args.at, centreline=line)
     t, level, _ = series_between(src, place, args.start, args.end, parse_step(args.step))
@@ -353,6 +358,8 @@ def cmd_tide_series(args) -> int:
 
 
 def cmd_tide_plot(args) -> int:
+    from .products.plots import plot_tide_day
+    from .tide.query import resolve_place
     src, line = _tide_source(args)
     places = [resolve_place(src, km, None, centreline=line) for km in args.chainage_km or []]
     if args.at:
@@ -378,12 +385,18 @@ def _line_options(q) -> None:
 
 
 def _oriented(line, args):
+    from .geodesy import Projector, parse_lat_lon
     if args.mouth:
         return line.oriented(*Projector(line.crs).forward(*parse_lat_lon(args.mouth, "--mouth", CentrelineError)))
     return line.reversed() if args.reverse else line
 
 
 def cmd_centreline_fit(args) -> int:
+    import numpy as np
+
+    from .centreline.line import Centreline
+    from .geodesy import Projector, resolve_crs
+    from .io.vectors import read_track, write_centreline
     out = Path(args.output)
     if out.exists() and not args.overwrite:
         raise OutputExistsError(f"{out}: exists; pass --overwrite to replace it")
@@ -417,6 +430,9 @@ def cmd_centreline_fit(args) -> int:
 
 
 def cmd_chainage(args) -> int:
+    from .centreline.line import Centreline
+    from .centreline.points import locate_points
+    from .io.vectors import read_points
     line = Centreline.read(args.centreline, args.crs, layer=args.layer, distance=args.distance, height_m=args.height)
     line = _oriented(line, args)
     table = read_points(args.points)

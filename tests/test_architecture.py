@@ -1,9 +1,12 @@
 """The package's layout rules, checked on its source: no import cycle, imports only downwards between stages,
-function-level imports only for matplotlib and utide, one schema behind the README's key table."""
+function-level imports only for heavy optional dependencies and in the CLI's commands, one schema behind the
+README's key table."""
 
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -29,7 +32,10 @@ RANKS = [
     {"cli", "__init__"},
 ]
 RANK = {name: i for i, names in enumerate(RANKS) for name in names}
-LAZY_OK = {"matplotlib", "utide"}
+#: imported inside functions where only some work needs them: matplotlib, utide, scipy (scipy.signal: ~1.5 s)
+LAZY_OK = {"matplotlib", "utide", "scipy"}
+#: modules whose functions import what they run: the CLI's commands load their stages when run (a quick --help)
+LAZY_MODULES = {"riverdepth.cli"}
 
 
 def _modules():
@@ -107,15 +113,24 @@ def test_stages_import_only_downwards():
 
 
 def test_function_level_imports_only_for_optional_heavy_dependencies():
-    """Imports inside functions are only matplotlib and utide (each says why where it stands)."""
+    """Imports inside functions are only matplotlib, utide and scipy (each says why where it stands), and the
+    CLI's commands."""
     lazy = [f"{src}:{line} imports {dst}" for src, dst, line, top in _internal_imports()
-            if not top and dst.split(".")[0] not in LAZY_OK]
+            if not top and dst.split(".")[0] not in LAZY_OK and src not in LAZY_MODULES]
     assert not lazy, "function-level imports:\n" + "\n".join(lazy)
 
 
+def test_cli_starts_without_the_stages():
+    """`riverdepth --help` loads neither pandas nor scipy, GDAL or matplotlib (the package's names load on use)."""
+    code = ("import sys, riverdepth.cli as c; c.build_parser(); "
+            "print(sorted(m for m in ('pandas', 'scipy', 'pyogrio', 'rasterio', 'geopandas', 'matplotlib', 'shapely') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
 def test_public_api_names_exist_and_are_listed():
-    """``riverdepth.__all__`` names real objects, imported explicitly (no lazy ``__getattr__``)."""
-    assert not hasattr(riverdepth, "__getattr__")
+    """``riverdepth.__all__`` names real objects (imported on first use, PEP 562)."""
     missing = [n for n in riverdepth.__all__ if not hasattr(riverdepth, n)]
     assert not missing
     assert {"process", "SurveyResult", "Centreline", "load_config", "Flag", "simulate_day"} <= set(riverdepth.__all__)

@@ -38,7 +38,6 @@ import logging
 
 import numpy as np
 import shapely
-from scipy.signal import savgol_filter
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 
@@ -82,6 +81,8 @@ def smooth_resample(px: np.ndarray, py: np.ndarray, step: float, smooth_m: float
     window += 1 - window % 2  # odd
     window = min(window, n - (1 - n % 2))
     if window >= 5:
+        from scipy.signal import savgol_filter  # here: scipy.signal takes ~1.5 s to import, only a fit needs it
+
         xi = savgol_filter(xi, window, 3, mode="interp")
         yi = savgol_filter(yi, window, 3, mode="interp")
     return xi, yi

@@ -191,9 +191,10 @@ def test_simulate_dredging_survey_cli(tmp_path, monkeypatch, capsys):
     import types
 
     import riverdepth.cli as cli
+    import riverdepth.sim as sim
 
-    got = []
-    monkeypatch.setattr(cli, "simulate_day", lambda folder, config: got.append(config) or types.SimpleNamespace(
+    got = []  # the command imports simulate_day from riverdepth.sim when it runs
+    monkeypatch.setattr(sim, "simulate_day", lambda folder, config: got.append(config) or types.SimpleNamespace(
         stats={}))
     assert cli.main(["simulate", str(tmp_path / "a"), "--dredging-survey", "--after-days", "30", "-q"]) == 0
     assert got == [SimConfig.dredging_survey(after_days=30.0)]
