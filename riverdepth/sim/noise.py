@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import lfilter
 
 __all__ = ["ar1", "bursts"]
 
@@ -15,6 +14,8 @@ def ar1(rng, n: int, tau_s: float, sigma: float, dt: float = 1.0):
     rho = np.exp(-dt / tau_s)
     e = rng.standard_normal(n) * sigma * np.sqrt(1.0 - rho * rho)
     e[0] = rng.standard_normal() * sigma
+    from scipy.signal import lfilter  # here: scipy.signal takes ~1.5 s to import, `process` never needs it
+
     return lfilter([1.0], [1.0, -rho], e)
 
 
