@@ -12,7 +12,9 @@ returns nothing; inputs are plain arrays and DataFrames so a notebook can call t
 from __future__ import annotations
 
 import math
+import struct
 import sys
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -69,9 +71,6 @@ def _png(rgba: np.ndarray, dpi: float) -> bytes:
     """PNG bytes of an (h, w, 4) uint8 image: every row with the "Up" filter (one numpy subtraction) and zlib
     level 3. Lossless like matplotlib's PNG (through Pillow, whose per-row adaptive filter choice takes ~5× as
     long: 0.1 s for a 1700 × 1300 figure), and about as small; with its dpi (pHYs) and Software note."""
-    import struct
-    import zlib
-
     h, w, c = rgba.shape
     flat = np.ascontiguousarray(rgba, dtype=np.uint8).reshape(h, w * c)
     raw = np.empty((h, 1 + w * c), np.uint8)
