@@ -121,7 +121,9 @@ def write_products(result, outdir, *, products=None, shown=None, run_started: fl
            "created_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
            "processing_time_s": summary.get("processing_time_s")}
     summary["run"] = {k: run[k] for k in ("run_id", "created_utc")}  # which run made this set (also in survey.gpkg)
+    t0 = time.perf_counter()
     snd = soundings_layer(result, soundings) if chosen & {"gpkg", "parquet"} else None
+    lap("soundings table", t0)  # the columns as stored, for the parquet and the GeoPackage
     if "parquet" in chosen:
         t0 = time.perf_counter()
         paths["parquet"] = outdir / PRODUCTS["parquet"]
