@@ -165,32 +165,60 @@ def tin_volumes(soundings: pd.DataFrame, centreline, template: Template, *, reac
     tvu = acc["tvu_m"].to_numpy(float) if "tvu_m" in acc else None
     verts = pts[tri.simplices]
     usable = np.max(np.linalg.norm(verts - np.roll(verts, 1, axis=1), axis=2), axis=1) <= max_edge_m
-    tree = cKDTree(pts)
     pieces = reach_pieces(template, reach_m)
+    lats = [piece_lattice(centreline, template, p, lattice_m) for _, p in pieces.iterrows()]
+    # every piece's lattice at once: one point location and one nearest-sounding query for the whole footprint
+    qx = np.concatenate([lat.x for lat in lats]) if lats else np.zeros(0)
+    qy = np.concatenate([lat.y for lat in lats]) if lats else np.zeros(0)
+    q = np.column_stack([qx - ox, qy - oy])
+    simplex, bary = _locate_in_tin(tri, usable, q)
+    covered_all = simplex >= 0
+    idx = tri.simplices[simplex[covered_all]]
+    bed_all = np.full(q.shape[0], np.nan)
+    bed_all[covered_all] = np.einsum("ki,ki->k", bary[covered_all], z[idx])
+    unc_all = None
+    if tvu is not None:
+        unc_all = np.full(q.shape[0], np.nan)
+        unc_all[covered_all] = np.einsum("ki,ki->k", bary[covered_all], tvu[idx])
+    d, _ = cKDTree(pts).query(q, distance_upper_bound=near_m * (1 + 1e-9))
+    surveyed_all = covered_all & (d <= near_m)
     recs = []
-    for _, p in pieces.iterrows():
-        lat = piece_lattice(centreline, template, p, lattice_m)
-        q = np.column_stack([lat.x - ox, lat.y - oy])
-        simplex, bary = _locate_in_tin(tri, usable, q)
-        covered = simplex >= 0
-        idx = tri.simplices[simplex[covered]]
-        bary = bary[covered]
-        bed = np.full(lat.size, np.nan)
-        bed[covered] = np.einsum("ki,ki->k", bary, z[idx])
-        unc = None
-        if tvu is not None:
-            unc = np.full(lat.size, np.nan)
-            unc[covered] = np.einsum("ki,ki->k", bary, tvu[idx])
-        d, _ = tree.query(q, distance_upper_bound=near_m * (1 + 1e-9))
-        surveyed = covered & (d <= near_m)
-        for k, vol, lo, hi, sa, ia, area in _lattice_records(lat, "tin", bed, unc, surveyed, covered):
+    ends = np.cumsum([0] + [lat.size for lat in lats])
+    for (_, p), lat, a, b in zip(pieces.iterrows(), lats, ends[:-1], ends[1:]):
+        unc = unc_all[a:b] if unc_all is not None else None
+        for k, vol, lo, hi, sa, ia, area in _lattice_records(lat, "tin", bed_all[a:b], unc, surveyed_all[a:b],
+                                                              covered_all[a:b]):
             recs.append(_record(p, "tin", k, vol, lo, hi, sa, ia, area))
     return tidy_volumes(recs, coverage_min)
 
 
+def _barycentric_transforms(tri) -> np.ndarray:
+    """``tri.transform`` of a 2-D Delaunay in numpy: per triangle T⁻¹ (rows 0–1) and its third vertex r (row 2),
+    so the weights of x are T⁻¹·(x − r) and 1 − their sum; NaN for a triangle too flat to invert (reciprocal
+    condition number in the 1-norm < 1000·ε, as scipy's). scipy computes it with one LAPACK call per triangle,
+    which OpenBLAS's threads slow from ~1 s to tens of seconds on a loaded machine."""
+    v = tri.points[tri.simplices]
+    r = v[:, 2]
+    a, b = v[:, 0, 0] - r[:, 0], v[:, 1, 0] - r[:, 0]   # T = [[a, b], [c, d]]: columns v0 − r, v1 − r
+    c, d = v[:, 0, 1] - r[:, 1], v[:, 1, 1] - r[:, 1]
+    det = a * d - b * c
+    out = np.empty((det.size, 3, 2))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rcond = np.abs(det) / (np.maximum(np.abs(a) + np.abs(c), np.abs(b) + np.abs(d))
+                               * np.maximum(np.abs(a) + np.abs(b), np.abs(c) + np.abs(d)))
+        out[:, 0, 0], out[:, 0, 1] = d / det, -b / det
+        out[:, 1, 0], out[:, 1, 1] = -c / det, a / det
+    out[:, 2] = r
+    out[~(rcond >= 1000 * np.finfo(float).eps)] = np.nan
+    return out
+
+
 def _locate_in_tin(tri, usable_mask, q):
     """Containing triangle (−1: none, or a triangle with an edge over the limit) and barycentric weights of
-    the points ``q`` (N, 2), in the TIN's own coordinates."""
+    the points ``q`` (N, 2), in the TIN's own coordinates (scipy's ``find_simplex``, on the transforms of
+    :func:`_barycentric_transforms` when scipy has not computed its own yet)."""
+    if getattr(tri, "_transform", 0) is None:  # scipy's lazy cache of ``transform``, unset
+        tri._transform = _barycentric_transforms(tri)
     simplex = tri.find_simplex(q)
     simplex[simplex >= 0] = np.where(usable_mask[simplex[simplex >= 0]], simplex[simplex >= 0], -1)
     bary = np.zeros((q.shape[0], 3))
