@@ -118,8 +118,15 @@ class Template:
         return len(self.rows)
 
     def col(self, name: str) -> np.ndarray:
-        """One column as a float array (per row)."""
-        return self.rows[name].to_numpy(float)
+        """One column as a float array (per row; read-only, cached: the methods read columns per batch of
+        points, and a pandas column read costs more than the arithmetic)."""
+        cache = vars(self).setdefault("_cols", {})  # frozen: the cache lives beside the fields
+        v = cache.get(name)
+        if v is None:
+            v = np.array(self.rows[name].to_numpy(float), dtype=float)
+            v.setflags(write=False)
+            cache[name] = v
+        return v
 
     def band_depths(self) -> dict[str, np.ndarray]:
         """Per row, the depth below CD of each band's bottom: D, D + AM, D + AM + AO (m)."""
@@ -174,15 +181,22 @@ class Template:
         is then not checked — for end areas of sections just outside the row).
         """
         s, n = np.broadcast_arrays(np.asarray(s, float), np.asarray(n, float))
-        r = self.row_at(s) if row is None else np.full(s.shape, int(row))
-        ok = r >= 0
-        rc = np.where(ok, r, 0)
-        a, b, m = self.col("axis_offset_m")[rc], self.col("bottom_width_m")[rc] / 2, self.col("side_slope")[rc]
-        with np.errstate(invalid="ignore"):
-            u = np.abs(n - a)
-            ok &= u <= self.footprint_half_m()[rc]
-            drop = np.maximum(0.0, u - b) / m
-        return {k: np.where(ok, d[rc] - drop, np.nan) for k, d in self.band_depths().items()}
+        shape = s.shape
+        s, n = s.ravel(), n.ravel()
+        # evaluated only at the points in a row's footprint (a grid's cells are mostly outside)
+        idx = np.flatnonzero(np.isfinite(s) & np.isfinite(n)) if row is None else np.arange(s.size)
+        rc = self.row_at(s[idx]) if row is None else np.full(idx.size, int(row))
+        idx, rc = idx[rc >= 0], rc[rc >= 0]
+        u = np.abs(n[idx] - self.col("axis_offset_m")[rc])
+        inside = u <= self.footprint_half_m()[rc]
+        idx, rc, u = idx[inside], rc[inside], u[inside]
+        drop = np.maximum(0.0, u - self.col("bottom_width_m")[rc] / 2) / self.col("side_slope")[rc]
+        out = {}
+        for k, d in self.band_depths().items():
+            v = np.full(s.size, np.nan)
+            v[idx] = d[rc] - drop
+            out[k] = v.reshape(shape)
+        return out
 
 
 def _names(cols, what):
