@@ -26,6 +26,13 @@ def plot_cut_thickness(grid, centreline, template, layers: dict, path, *, title:
     cut = np.where(np.isfinite(d_req), np.maximum(d_req - grid.bands["depth_cd_m"], 0.0), np.nan)
     cut = np.where(cut > 0, cut, np.nan)
     x, y = grid.xy()
+    # only the block of cells holding a cut is drawn (all else is blank): the mesh of the whole raster
+    # costs seconds to draw; one blank cell around keeps the block's cell edges where the full mesh has them
+    rr, cc = np.nonzero(np.isfinite(cut))
+    rr, cc = (rr, cc) if rr.size else (np.zeros(1, int), np.zeros(1, int))  # no cut: a blank corner
+    r0, r1 = max(rr.min() - 1, 0), min(rr.max() + 2, cut.shape[0])
+    c0, c1 = max(cc.min() - 1, 0), min(cc.max() + 2, cut.shape[1])
+    x, y, cut = x[c0:c1], y[r0:r1], cut[r0:r1, c0:c1]
     reach = layers["template_reach"].total_bounds
     fig, ax = plt.subplots(figsize=(10, 7.5), constrained_layout=True)
     im = ax.pcolormesh(x, y, cut, cmap="YlOrRd", shading="nearest", vmin=0.0)
