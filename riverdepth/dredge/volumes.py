@@ -50,7 +50,8 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.spatial import Delaunay, cKDTree
+from scipy import ndimage
+from scipy.spatial import Delaunay, QhullError, cKDTree
 
 from .pieces import piece_lattice, reach_pieces
 from .template import BAND_NAMES, Template
@@ -160,18 +161,21 @@ def tin_volumes(soundings: pd.DataFrame, centreline, template: Template, *, reac
     px, py = acc["x"].to_numpy(float), acc["y"].to_numpy(float)
     ox, oy = float(np.mean(px)), float(np.mean(py))
     pts = np.column_stack([px - ox, py - oy])
-    tri = Delaunay(pts)
     z = acc["depth_cd_m"].to_numpy(float)
     tvu = acc["tvu_m"].to_numpy(float) if "tvu_m" in acc else None
-    verts = pts[tri.simplices]
-    usable = np.max(np.linalg.norm(verts - np.roll(verts, 1, axis=1), axis=2), axis=1) <= max_edge_m
     pieces = reach_pieces(template, reach_m)
     lats = [piece_lattice(centreline, template, p, lattice_m) for _, p in pieces.iterrows()]
     # every piece's lattice at once: one point location and one nearest-sounding query for the whole footprint
     qx = np.concatenate([lat.x for lat in lats]) if lats else np.zeros(0)
     qy = np.concatenate([lat.y for lat in lats]) if lats else np.zeros(0)
     q = np.column_stack([qx - ox, qy - oy])
-    simplex, bary = _locate_in_tin(tri, usable, q)
+    tri, used, simplex, bary = _tin_at(pts, q)
+    verts = tri.points[tri.simplices]
+    usable = np.max(np.linalg.norm(verts - np.roll(verts, 1, axis=1), axis=2), axis=1) <= max_edge_m
+    hit = simplex >= 0
+    simplex[hit] = np.where(usable[simplex[hit]], simplex[hit], -1)
+    z = z[used]
+    tvu = tvu[used] if tvu is not None else None
     covered_all = simplex >= 0
     idx = tri.simplices[simplex[covered_all]]
     bed_all = np.full(q.shape[0], np.nan)
@@ -213,14 +217,72 @@ def _barycentric_transforms(tri) -> np.ndarray:
     return out
 
 
-def _locate_in_tin(tri, usable_mask, q):
-    """Containing triangle (−1: none, or a triangle with an edge over the limit) and barycentric weights of
-    the points ``q`` (N, 2), in the TIN's own coordinates (scipy's ``find_simplex``, on the transforms of
-    :func:`_barycentric_transforms` when scipy has not computed its own yet)."""
+def _tin_at(pts, q, margin_m: float = 200.0, cell_m: float = 20.0):
+    """The Delaunay TIN of the soundings ``pts`` (N, 2) as far as the points ``q`` need it: ``(tri, used,
+    simplex, bary)`` — ``tri`` of the soundings ``pts[used]``, and per point of ``q`` its triangle in ``tri``
+    (−1: none) and barycentric weights (:func:`_locate_in_tin`).
+
+    A TIN of the whole day costs seconds where the template covers a few km of it, so first only the
+    soundings in the ``cell_m`` cells within ``margin_m`` of ``q`` (the zone) are triangulated. A triangle of
+    that TIN whose circumcircle lies in the zone has no sounding of the day inside it (all the zone's are in
+    the TIN), so it is a triangle of the whole day's TIN too. That TIN is kept when every point of ``q``
+    falls in such a triangle and qhull left no sounding out (no precision merging); else the whole day is
+    triangulated."""
+    n = pts.shape[0]
+    if q.shape[0]:
+        lo = pts.min(axis=0)
+        k = int(np.ceil(margin_m / cell_m))
+        shape = tuple(np.floor((pts.max(axis=0) - lo) / cell_m).astype(int) + 1)
+        occ = np.zeros(shape, bool)
+        qc = np.floor((q - lo) / cell_m).astype(np.int64)
+        inq = (qc >= 0).all(axis=1) & (qc < np.array(shape)).all(axis=1)
+        occ[qc[inq, 0], qc[inq, 1]] = True
+        zone = ndimage.binary_dilation(occ, np.ones((2 * k + 1, 2 * k + 1), bool)) if occ.any() else occ
+        pc = np.minimum(np.floor((pts - lo) / cell_m).astype(np.int64), np.array(shape) - 1)
+        used = np.flatnonzero(zone[pc[:, 0], pc[:, 1]])
+        try:
+            tri = Delaunay(pts[used]) if 3 <= used.size < 0.8 * n else None
+        except QhullError:  # e.g. the zone's soundings all on one line
+            tri = None
+        if tri is not None:
+            simplex, bary = _locate_in_tin(tri, q)
+            if not tri.coplanar.size and (simplex >= 0).all() and _circles_in(tri, np.unique(simplex), zone, lo,
+                                                                               cell_m):
+                return tri, used, simplex, bary
+    tri = Delaunay(pts)
+    return (tri, np.arange(n)) + _locate_in_tin(tri, q)
+
+
+def _circles_in(tri, simplices, zone, lo, cell_m) -> bool:
+    """Whether the circumcircle of each of ``simplices`` of ``tri`` lies in the ``zone`` cells (its bounding
+    box's cells all in the zone; a summed-area table of the zone counts them)."""
+    v = tri.points[tri.simplices[simplices]]
+    a, b, c = v[:, 0], v[:, 1], v[:, 2]
+    d = 2 * (a[:, 0] * (b[:, 1] - c[:, 1]) + b[:, 0] * (c[:, 1] - a[:, 1]) + c[:, 0] * (a[:, 1] - b[:, 1]))
+    a2, b2, c2 = (a ** 2).sum(1), (b ** 2).sum(1), (c ** 2).sum(1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cx = (a2 * (b[:, 1] - c[:, 1]) + b2 * (c[:, 1] - a[:, 1]) + c2 * (a[:, 1] - b[:, 1])) / d
+        cy = (a2 * (c[:, 0] - b[:, 0]) + b2 * (a[:, 0] - c[:, 0]) + c2 * (b[:, 0] - a[:, 0])) / d
+    r = np.hypot(a[:, 0] - cx, a[:, 1] - cy) * (1 + 1e-9) + 1e-9 * cell_m
+    if not np.isfinite(r).all():
+        return False
+    i0, i1 = np.floor((cx - r - lo[0]) / cell_m).astype(np.int64), np.floor((cx + r - lo[0]) / cell_m).astype(np.int64)
+    j0, j1 = np.floor((cy - r - lo[1]) / cell_m).astype(np.int64), np.floor((cy + r - lo[1]) / cell_m).astype(np.int64)
+    if i0.min() < 0 or j0.min() < 0 or i1.max() >= zone.shape[0] or j1.max() >= zone.shape[1]:
+        return False
+    sat = np.zeros((zone.shape[0] + 1, zone.shape[1] + 1), np.int64)
+    sat[1:, 1:] = zone.cumsum(0).cumsum(1)
+    count = sat[i1 + 1, j1 + 1] - sat[i0, j1 + 1] - sat[i1 + 1, j0] + sat[i0, j0]
+    return bool((count == (i1 - i0 + 1) * (j1 - j0 + 1)).all())
+
+
+def _locate_in_tin(tri, q):
+    """Containing triangle (−1: none) and barycentric weights of the points ``q`` (N, 2), in the TIN's own
+    coordinates (scipy's ``find_simplex``, on the transforms of :func:`_barycentric_transforms` when scipy
+    has not computed its own yet)."""
     if getattr(tri, "_transform", 0) is None:  # scipy's lazy cache of ``transform``, unset
         tri._transform = _barycentric_transforms(tri)
     simplex = tri.find_simplex(q)
-    simplex[simplex >= 0] = np.where(usable_mask[simplex[simplex >= 0]], simplex[simplex >= 0], -1)
     bary = np.zeros((q.shape[0], 3))
     hit = simplex >= 0
     t = tri.transform[simplex[hit]]
