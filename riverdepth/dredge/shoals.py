@@ -43,7 +43,7 @@ def find_shoals(grid, template: Template, *, min_area_m2: float = 0.0) -> gpd.Ge
     than ``min_area_m2`` are left out. Uses the grid's own cell chainage/offset (``chainage_m``, ``offset_m``)."""
     z = grid.bands["depth_cd_m"].astype(float)
     s, n = grid.chainage_m, grid.offset_m
-    d_req = template.depths(s, n)["required"]
+    d_req = template.depths(s, n, bands=("required",))["required"]
     with np.errstate(invalid="ignore"):
         mask = np.isfinite(z) & np.isfinite(d_req) & (z < d_req)
     labels, count = ndimage.label(mask)

@@ -173,12 +173,12 @@ class Template:
             inside = (i >= 0) & ((s < t[ic]) | ((ic == len(f) - 1) & (s == t[ic])))
         return np.where(inside, ic, -1)
 
-    def depths(self, s, n, *, row=None) -> dict[str, np.ndarray]:
+    def depths(self, s, n, *, row=None, bands=BAND_NAMES) -> dict[str, np.ndarray]:
         """Template depth below CD of each band at channel coordinates (s, n): ``d_k = D_k − max(0, |n−a|−b)/m``.
 
         Returns a dict band → array shaped like ``s``/``n``, NaN outside the footprint ``|n − a| ≤ b + D_max·m``
         and outside every row. ``row``: evaluate every point with that row's parameters (its chainage range
-        is then not checked — for end areas of sections just outside the row).
+        is then not checked — for end areas of sections just outside the row). ``bands``: only these.
         """
         s, n = np.broadcast_arrays(np.asarray(s, float), np.asarray(n, float))
         shape = s.shape
@@ -192,7 +192,9 @@ class Template:
         idx, rc, u = idx[inside], rc[inside], u[inside]
         drop = np.maximum(0.0, u - self.col("bottom_width_m")[rc] / 2) / self.col("side_slope")[rc]
         out = {}
-        for k, d in self.band_depths().items():
+        all_bands = self.band_depths()
+        for k in bands:
+            d = all_bands[k]
             v = np.full(s.size, np.nan)
             v[idx] = d[rc] - drop
             out[k] = v.reshape(shape)

@@ -22,7 +22,8 @@ def plot_cut_thickness(grid, centreline, template, layers: dict, path, *, title:
     """Plan of the thickness (m) of bed above the required-depth template, cell by cell, over the template's
     toes and tops of slope; cells without a bed surface are left blank (not zero)."""
     plt = _pyplot()
-    d_req = template.depths(grid.chainage_m, grid.offset_m)["required"]  # cell centres in channel coordinates
+    # cell centres in channel coordinates
+    d_req = template.depths(grid.chainage_m, grid.offset_m, bands=("required",))["required"]
     cut = np.where(np.isfinite(d_req), np.maximum(d_req - grid.bands["depth_cd_m"], 0.0), np.nan)
     cut = np.where(cut > 0, cut, np.nan)
     x, y = grid.xy()
