@@ -237,7 +237,10 @@ def _tin_at(pts, q, margin_m: float = 200.0, cell_m: float = 20.0):
         qc = np.floor((q - lo) / cell_m).astype(np.int64)
         inq = (qc >= 0).all(axis=1) & (qc < np.array(shape)).all(axis=1)
         occ[qc[inq, 0], qc[inq, 1]] = True
-        zone = ndimage.binary_dilation(occ, np.ones((2 * k + 1, 2 * k + 1), bool)) if occ.any() else occ
+        zone = occ.view(np.uint8)  # dilated by k cells each way: a square, so one axis at a time
+        for axis in (0, 1):
+            zone = ndimage.maximum_filter1d(zone, 2 * k + 1, axis=axis, mode="constant")
+        zone = zone.astype(bool)
         pc = np.minimum(np.floor((pts - lo) / cell_m).astype(np.int64), np.array(shape) - 1)
         used = np.flatnonzero(zone[pc[:, 0], pc[:, 1]])
         try:
