@@ -309,17 +309,26 @@ def section_profiles(cross_sections: pd.DataFrame, line_column: str = "line") ->
         ok &= cs["accepted"].to_numpy(bool)
     cs = cs[ok]
     has_tvu = "tvu_m" in cs
+    cols = ["depth_cd_m", "tvu_m"] if has_tvu else ["depth_cd_m"]
+    # one groupby for every line's duplicate offsets, then split by line (a groupby per line cost ~2 ms each)
+    prof = cs.groupby([line_column, "offset_m"], sort=True)[cols].mean()
+    codes = prof.index.codes[0]
+    cuts = np.r_[0, np.flatnonzero(np.diff(codes)) + 1, codes.size]
+    offsets = prof.index.get_level_values(1).to_numpy(float)
+    values = {c: prof[c].to_numpy(float) for c in cols}
+    key, labels = pd.factorize(cs[line_column], sort=True)
+    order = np.argsort(key, kind="stable")
+    ch = cs["chainage_m"].to_numpy(float)[order]
+    ch_cuts = np.searchsorted(key[order], np.arange(labels.size + 1))
     out = []
-    for line, g in cs.groupby(line_column, sort=True):
-        cols = {"depth_cd_m": ("depth_cd_m", "mean")}
-        if has_tvu:
-            cols["tvu_m"] = ("tvu_m", "mean")
-        prof = g.groupby("offset_m", sort=True).agg(**cols)
-        if len(prof) < 2:
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        if b - a < 2:
             continue
-        out.append({"line": line, "chainage_m": float(np.median(g["chainage_m"].to_numpy(float))),
-                    "offset_m": prof.index.to_numpy(float), "depth_cd_m": prof["depth_cd_m"].to_numpy(float),
-                    "tvu_m": prof["tvu_m"].to_numpy(float) if has_tvu else None})
+        line = prof.index.levels[0][codes[a]]
+        i = labels.get_loc(line)
+        out.append({"line": line, "chainage_m": float(np.median(ch[ch_cuts[i]:ch_cuts[i + 1]])),
+                    "offset_m": offsets[a:b], "depth_cd_m": values["depth_cd_m"][a:b],
+                    "tvu_m": values["tvu_m"][a:b] if has_tvu else None})
     out.sort(key=lambda d: d["chainage_m"])
     return out
 

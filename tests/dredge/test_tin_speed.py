@@ -173,3 +173,49 @@ def test_template_depths_equal_the_plain_formula(reach):
             np.testing.assert_allclose(got[band], want, rtol=1e-14, atol=1e-14)
             assert got[band].shape == s.shape
     assert not tpl.col("side_slope").flags.writeable
+
+
+def reference_section_profiles(cs, line_column="line"):
+    """section_profiles as it was: a groupby per line."""
+    ok = np.ones(len(cs), bool)
+    for c in ("chainage_m", "offset_m", "depth_cd_m"):
+        ok &= np.isfinite(cs[c].to_numpy(float))
+    if "accepted" in cs:
+        ok &= cs["accepted"].to_numpy(bool)
+    cs = cs[ok]
+    has_tvu = "tvu_m" in cs
+    out = []
+    for line, g in cs.groupby(line_column, sort=True):
+        cols = {"depth_cd_m": ("depth_cd_m", "mean")}
+        if has_tvu:
+            cols["tvu_m"] = ("tvu_m", "mean")
+        prof = g.groupby("offset_m", sort=True).agg(**cols)
+        if len(prof) < 2:
+            continue
+        out.append({"line": line, "chainage_m": float(np.median(g["chainage_m"].to_numpy(float))),
+                    "offset_m": prof.index.to_numpy(float), "depth_cd_m": prof["depth_cd_m"].to_numpy(float),
+                    "tvu_m": prof["tvu_m"].to_numpy(float) if has_tvu else None})
+    out.sort(key=lambda d: d["chainage_m"])
+    return out
+
+
+@pytest.mark.parametrize("tvu", [True, False])
+def test_section_profiles_equal_the_per_line_groupby(tvu):
+    from riverdepth.dredge.volumes import section_profiles
+    rng = np.random.default_rng(8)
+    k = 4000
+    cs = pd.DataFrame({"survey_line": rng.choice([f"X{i:02d}" for i in range(40)], k),
+                       "chainage_m": rng.normal(0, 2, k), "offset_m": np.round(rng.uniform(-50, 50, k), 0),
+                       "depth_cd_m": rng.uniform(2, 9, k), "accepted": rng.random(k) > 0.05})
+    cs["chainage_m"] += cs.survey_line.str[1:].astype(int) * 50.0
+    cs.loc[cs.survey_line == "X07", "offset_m"] = 3.0  # one offset only: left out
+    cs.loc[rng.random(k) < 0.01, "depth_cd_m"] = np.nan
+    if tvu:
+        cs["tvu_m"] = rng.uniform(0.05, 0.2, k)
+    new, ref = section_profiles(cs, "survey_line"), reference_section_profiles(cs, "survey_line")
+    assert [s["line"] for s in new] == [s["line"] for s in ref] and len(ref) == 39
+    for a, b in zip(new, ref):
+        assert a["chainage_m"] == b["chainage_m"]
+        for c in ("offset_m", "depth_cd_m") + (("tvu_m",) if tvu else ()):
+            assert np.array_equal(a[c], b[c])  # bit for bit: the same groups, summed in the same order
+        assert (a["tvu_m"] is None) == (not tvu)
