@@ -12,6 +12,10 @@ import sys
 import time
 from pathlib import Path
 
+# before numpy loads: the work's LAPACK calls are small (a triangle, a kriged cell), where OpenBLAS's threads
+# only cost, 10-30x on a loaded machine (measured for the TIN's per-triangle transforms); a user's value stands
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 from . import __version__
 from .config import CentrelineSettings, DredgeSettings, ProductsSettings, TideSettings, choices
 from .errors import CentrelineError, OutputExistsError, RiverdepthError
