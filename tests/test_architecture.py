@@ -18,7 +18,7 @@ PKG = Path(riverdepth.__file__).parent
 README = PKG.parent / "README.md"
 #: stage subpackages and top-level modules, lowest first: a module may import from its own rank or below
 RANKS = [
-    {"errors", "utc", "config", "flags", "geodesy", "labels"},
+    {"errors", "utc", "config", "flags", "geodesy", "labels", "interrupts"},
     {"io"},
     {"position"},
     {"centreline"},

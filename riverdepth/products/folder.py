@@ -27,12 +27,11 @@ import json
 import logging
 import os
 import shutil
-import signal
 import socket
-import threading
 from pathlib import Path
 
 from ..errors import OutputBusyError, OutputPathError, RiverdepthError
+from ..interrupts import sigint_held
 from ..io.atomic import check_writable, os_error_reason
 
 __all__ = ["OutputFolder", "lock_path"]
@@ -122,19 +121,6 @@ def _exchange(a: Path, b: Path) -> bool:
     if code in (errno.EINVAL, errno.ENOSYS, errno.ENOTSUP, errno.EOPNOTSUPP):
         return False
     raise OSError(code, os.strerror(code), str(b))
-
-
-@contextlib.contextmanager
-def _sigint_held():
-    """Hold Ctrl-C off for a few system calls that must not be parted (main thread, POSIX)."""
-    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "pthread_sigmask"):
-        yield
-        return
-    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 
 def _link_or_copy(src, dst) -> None:
@@ -289,7 +275,7 @@ class OutputFolder:
             pass  # ``into`` now names the old set, removed by staged()
         else:
             old = self.path.parent / f".{self.path.name}{_OLD}{os.getpid()}"
-            with _sigint_held():
+            with sigint_held():
                 os.rename(self.path, old)
                 os.rename(into, self.path)
             shutil.rmtree(old, ignore_errors=True)

@@ -50,6 +50,7 @@ from scipy.spatial import cKDTree
 from ..config import ProductsSettings
 from ..errors import ConfigError
 from ..flags import HEIGHT_REJECTING
+from ..interrupts import sigint_held
 from ..soundings.tvu import K95
 from .memory import check_grid_fits
 
@@ -245,7 +246,7 @@ def _isotropic_slope(x, y, z, g, nugget: float, bin_m: float, max_lag_m: float, 
         ia, ib = np.flatnonzero(g == a), np.flatnonzero(g > a)
         if not ib.size:
             continue
-        d, j = cKDTree(np.column_stack([x[ib], y[ib]])).query(np.column_stack([x[ia], y[ia]]))
+        d, j = _query(cKDTree(np.column_stack([x[ib], y[ib]])), np.column_stack([x[ia], y[ia]]))
         ok = (d > 5 * bin_m) & (d <= max_lag_m)
         hh.append(d[ok])
         gg.append(0.5 * (z[ib[j[ok]]] - z[ia[ok]]) ** 2)
@@ -262,6 +263,12 @@ def _nearest_sorted(sorted_values: np.ndarray, q: np.ndarray) -> np.ndarray:
     j = np.clip(np.searchsorted(sorted_values, q), 0, sorted_values.size - 1)
     i = np.clip(j - 1, 0, sorted_values.size - 1)
     return np.where(np.abs(sorted_values[i] - q) < np.abs(sorted_values[j] - q), i, j)
+
+
+def _query(tree, points, **kw):
+    """``tree.query(points, **kw)`` with Ctrl-C held until its threads are done (:func:`sigint_held`)."""
+    with sigint_held():
+        return tree.query(points, **kw)
 
 
 def krige(points, values, groups, query, variogram: Variogram, *, neighbours: int = 8, max_neighbours: int = 24,
@@ -290,7 +297,7 @@ def krige(points, values, groups, query, variogram: Variogram, *, neighbours: in
     for grp in np.unique(groups):
         sel = np.flatnonzero(groups == grp)
         k = min(int(neighbours), sel.size)
-        d, i = cKDTree(points[sel]).query(query, k=k, distance_upper_bound=bound, workers=workers)
+        d, i = _query(cKDTree(points[sel]), query, k=k, distance_upper_bound=bound, workers=workers)
         d, i = d.reshape(m, k), i.reshape(m, k)
         idx_parts.append(sel[np.minimum(i, sel.size - 1)])
         dist_parts.append(d)
@@ -525,13 +532,13 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
 
     # surveyed corridor (ellipse; a circle in an area survey) and the band between the lines
     k_c = 1.0 if area else p.corridor_across_m / p.corridor_along_m
-    d_corr, _ = cKDTree(np.column_stack([ps * k_c, pn])).query(np.column_stack([cs * k_c, cn]),
+    d_corr, _ = _query(cKDTree(np.column_stack([ps * k_c, pn])), np.column_stack([cs * k_c, cn]),
                                                                distance_upper_bound=p.corridor_across_m * 1.0001,
                                                                workers=-1)
     corridor = d_corr <= p.corridor_across_m
     scaled_pts = np.column_stack([ps / p.anisotropy, pn])
     scaled_q = np.column_stack([cs / p.anisotropy, cn])
-    d_any, _ = cKDTree(scaled_pts).query(scaled_q, distance_upper_bound=p.max_interp_m * 1.0001, workers=-1)
+    d_any, _ = _query(cKDTree(scaled_pts), scaled_q, distance_upper_bound=p.max_interp_m * 1.0001, workers=-1)
     inside = corridor.copy()
     if p.extent == "band":
         if area:  # inside the soundings' convex hull
@@ -564,7 +571,7 @@ def grid_soundings(soundings: pd.DataFrame, centreline, crs, params: GridParams 
     sys2 = np.einsum("ck,ck->c", w, np.nan_to_num(pts.sys_sigma.to_numpy()[idx]) ** 2)
 
     unc = K95 * np.sqrt(var + np.maximum(sys2, 0.0))
-    dist, _ = cKDTree(np.column_stack([pts.x, pts.y])).query(np.column_stack([cx[sel], cy[sel]]), workers=-1)
+    dist, _ = _query(cKDTree(np.column_stack([pts.x, pts.y])), np.column_stack([cx[sel], cy[sel]]), workers=-1)
 
     shape = (rows, cols)
     bands = {name: np.full(shape, np.nan, dtype=np.float32) for name in BANDS}
