@@ -857,6 +857,11 @@ def main(argv=None) -> int:
         print(f"riverdepth: error: {exc.filename + ': ' if exc.filename else ''}{os_error_reason(exc)}",
               file=sys.stderr)
         return EXIT_ERROR
+    except ImportError as exc:  # Ctrl-C while a command's libraries load: a C extension reports it this way
+        if not isinstance(exc.__cause__ or exc.__context__, KeyboardInterrupt):
+            raise
+        print("riverdepth: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except KeyboardInterrupt as exc:
         state = getattr(exc, "folder_state", None)  # set by the output folder being written (products.folder)
         print(f"riverdepth: interrupted{'; ' + state if state else ''}", file=sys.stderr)

@@ -299,3 +299,23 @@ def test_grid_failing_midway_leaves_the_set_as_it_was(day_with_old_set, capsys, 
     assert {"bed_surface.tif", "survey.gpkg", "summary.json"} <= changed and "notes.txt" not in changed
     assert json.loads((out / "summary.json").read_text())["grid"]["params"]["cell_m"] == 15
     assert not [p.name for p in day.iterdir() if p.name.startswith(f".{out.name}.")]
+
+
+def test_ctrl_c_while_a_command_loads_its_libraries(monkeypatch, capsys, tmp_path):
+    """The commands import their stages when they run: Ctrl-C inside a C extension's import (an ImportError caused
+    by the KeyboardInterrupt) is an interruption like any other, not a traceback; other ImportErrors stay errors."""
+    import riverdepth.cli as cli
+
+    def interrupted_import(args):
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as exc:
+            raise ImportError("initialization failed") from exc
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(cli, "cmd_process", interrupted_import)
+    assert main(["process", "survey.toml", "-o", "out"]) == 130
+    assert capsys.readouterr().err == "riverdepth: interrupted\n"
+    monkeypatch.setattr(cli, "cmd_process", lambda args: __import__("no_such_module_here"))
+    with pytest.raises(ImportError):
+        main(["process", "survey.toml", "-o", "out"])
