@@ -34,6 +34,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import ConfigError, InputFormatError
+from ..interrupts import sigint_held
 from .rawbytes import read_log_bytes
 
 __all__ = [
@@ -442,9 +443,10 @@ class _PandasFields:
         self._df = self._read(dtype={0: str, **{k: str for k in str_fields if k < n_cols}})
 
     def _read(self, **kw):
-        return pd.read_csv(io.StringIO(self._joined), header=None, names=list(range(self.n_cols)), sep=",",
-                           quoting=csv.QUOTE_NONE, keep_default_na=False, na_values=[""],
-                           skip_blank_lines=False, engine="c", **kw)
+        with sigint_held():  # pandas' C parser turns a Ctrl-C inside its reads into a ParserError
+            return pd.read_csv(io.StringIO(self._joined), header=None, names=list(range(self.n_cols)), sep=",",
+                               quoting=csv.QUOTE_NONE, keep_default_na=False, na_values=[""],
+                               skip_blank_lines=False, engine="c", **kw)
 
     def text(self, k: int) -> np.ndarray:
         """Field ``k`` as an object array of str ('' when empty or absent)."""

@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputFormatError
+from ..interrupts import sigint_held
 from ..utc import seconds_since
 from .rawbytes import read_log_bytes
 from .gpstime import gps_to_utc
@@ -238,9 +239,10 @@ def read_pos(path) -> PosSolution:
         colnames = pos_names + other
         str_cols = {"t0": str, "t1": str, **({"latd": str, "lond": str} if dms else {})}
         rows = [text_d[a:b] for a, b in zip(starts[li].tolist(), ends[li].tolist())]
-        df = pd.read_csv(_io.StringIO("\n".join(rows)), sep=r"\s+", header=None,
-                         names=colnames, dtype=str_cols, engine="c", quoting=3, keep_default_na=False,
-                         na_values=[])
+        with sigint_held():  # pandas' C parser turns a Ctrl-C inside its reads into a ParserError
+            df = pd.read_csv(_io.StringIO("\n".join(rows)), sep=r"\s+", header=None,
+                             names=colnames, dtype=str_cols, engine="c", quoting=3, keep_default_na=False,
+                             na_values=[])
         row_bad = np.zeros(li.size, dtype=bool)
         reasons = np.full(li.size, "", dtype=object)
 

@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputFileError, InputFormatError
+from ..interrupts import sigint_held
 from ..io.atomic import atomic_write_text
 from ..soundings.profile import bin_by_chainage
 
@@ -103,7 +104,8 @@ def read_separation(path) -> SeparationModel:
             key, value = line[1:].strip().split(": ", 1)
             meta[key] = value
     try:
-        frame = pd.read_csv(io.StringIO(text), comment="#")
+        with sigint_held():  # pandas' C parser turns a Ctrl-C inside its reads into a ParserError
+            frame = pd.read_csv(io.StringIO(text), comment="#")
     except (pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
         raise InputFormatError(f"{path}: not a separation model CSV ({exc})") from None
     missing = [c for c in _COLUMNS[:3] if c not in frame.columns]

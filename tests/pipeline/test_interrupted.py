@@ -319,3 +319,24 @@ def test_ctrl_c_while_a_command_loads_its_libraries(monkeypatch, capsys, tmp_pat
     monkeypatch.setattr(cli, "cmd_process", lambda args: __import__("no_such_module_here"))
     with pytest.raises(ImportError):
         main(["process", "survey.toml", "-o", "out"])
+
+
+def test_sigint_held_defers_ctrl_c_past_a_c_parser():
+    """Ctrl-C from another thread (as the kernel may deliver it) during a pandas parse of a text buffer: without the
+    hold pandas turns it into a ParserError and the interrupt is lost; held, the parse completes and the
+    KeyboardInterrupt comes after it, with Python's own handler back in place."""
+    import io
+    import threading
+
+    import pandas as pd
+
+    from riverdepth.interrupts import sigint_held
+
+    text = pd.DataFrame(np.arange(4_000_000, dtype=float).reshape(-1, 4)).to_csv(index=False)
+    parsed = []
+    threading.Timer(0.05, os.kill, (os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        with sigint_held():
+            parsed.append(pd.read_csv(io.StringIO(text)))
+    assert len(parsed) == 1 and parsed[0].shape == (1_000_000, 4) and parsed[0].iloc[-1, -1] == 3_999_999
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
